@@ -1,16 +1,17 @@
 # The framework: library `cg`, one header per module under include/cg/.
 add_library(cg STATIC
     src/camera.cpp src/canvas.cpp src/cli.cpp src/paths.cpp src/compare.cpp src/image.cpp src/parallel.cpp src/plot.cpp
-    src/point_editor.cpp src/points_file.cpp src/progress.cpp src/rng.cpp src/scene.cpp src/stats.cpp src/timing.cpp src/todo.cpp)
+    src/point_editor.cpp src/points_file.cpp src/progress.cpp src/rng.cpp src/scene.cpp src/stats.cpp src/estimate_check.cpp src/timing.cpp src/todo.cpp)
 target_include_directories(cg PUBLIC include)
 target_include_directories(cg SYSTEM PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(cg PUBLIC glm::glm CLI11::CLI11
                       PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO TBB::tbb
                               nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader_double)
 
-# Test support for every lab's tests: reference comparison, artifacts.
-add_library(cg_test STATIC src/testing.cpp src/lab_driver.cpp)
-target_link_libraries(cg_test PUBLIC cg GTest::gtest GTest::gtest_main)
+# Test support for every lab's tests: reference comparison, artifacts, and main() with the
+# grader's result channel (src/test_main.cpp).
+add_library(cg_test STATIC src/testing.cpp src/lab_driver.cpp src/test_main.cpp)
+target_link_libraries(cg_test PUBLIC cg GTest::gtest PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(cg-compare tools/compare.cpp)
 target_link_libraries(cg-compare PRIVATE cg)

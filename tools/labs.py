@@ -429,6 +429,7 @@ def cmd_refs(args):
             ref_home(lab["id"], Path(n)).unlink()
             for ext in (".exr", ".var.exr"):
                 ref_home(lab["id"], Path(n).with_suffix(ext)).unlink(missing_ok=True)
+        write_catalogues(lab["id"], BUILD / "bin" / f"lab{lab['number']}_solution_tests")
         say(f"accepted: {sum(r[5] for r in rows)} reference(s) written to tests/{lab['id']}/, "
             f"{len(orphans)} orphan(s) removed. Look at them before you commit.")
         # The handout shows the same pictures, and each classic mistake's picture beside them.
@@ -535,6 +536,59 @@ def stage_refs(binary, stage, must_pass=True, quick=False):
         die("the solution failed while making references (output above)")
 
 
+def image_catalogue(binary):
+    """Every image check the solution's tests make, with what decides its verdict (the grader's
+    catalogue; grade.py, judge_images): {"visible": {test: [check]}, "hidden": {...}}. One run
+    of every test with the references staged (not compared) at the tests' own sample counts."""
+    with tempfile.TemporaryDirectory() as tmp:
+        lines = Path(tmp) / "checks.jsonl"
+        env = dict(os.environ, CG_REFS_OUT=str(Path(tmp) / "stage"), CG_REFS_QUICK="1",
+                   CG_CHECKS_OUT=str(lines), CG_TEST_OUT=str(Path(tmp) / "out"), CG_QUIET="1")
+        (Path(tmp) / "stage").mkdir()
+        subprocess.run([str(binary)], env=env, capture_output=True, text=True, timeout=600)
+        cat = {"visible": {}, "hidden": {}}
+        for line in (lines.read_text(encoding="utf-8").splitlines() if lines.exists() else []):
+            c = json.loads(line)
+            test = c.pop("test")
+            side = "hidden" if "/hidden/" in c["ref"] or test.startswith("Hidden.") else "visible"
+            cat[side].setdefault(test, [])
+            if c not in cat[side][test]:
+                cat[side][test].append(c)
+    return cat
+
+
+def catalogue_home(lab_id, side):
+    base = ROOT / "tests" / lab_id
+    return base / "hidden" / "checks.json" if side == "hidden" else base / "checks.json"
+
+
+def catalogue_text(checks):
+    return json.dumps(dict(sorted(checks.items())), indent=1, ensure_ascii=False) + "\n"
+
+
+def catalogue_problems(lab_id, binary):
+    """How the committed catalogues differ from the solution's image checks."""
+    problems = []
+    for side, checks in image_catalogue(binary).items():
+        home = catalogue_home(lab_id, side)
+        have = home.read_text(encoding="utf-8") if home.exists() else None
+        if not checks and have is None:
+            continue
+        if have != catalogue_text(checks):
+            problems.append(f"{home.relative_to(ROOT)}: not the solution's image checks "
+                            f"(tools/labs refs {lab_id} --accept rewrites it)")
+    return problems
+
+
+def write_catalogues(lab_id, binary):
+    for side, checks in image_catalogue(binary).items():
+        home = catalogue_home(lab_id, side)
+        if checks:
+            home.write_text(catalogue_text(checks), encoding="utf-8")
+        else:
+            home.unlink(missing_ok=True)
+
+
 # ------------------------------------------------------------------------------------ meta
 
 def gtest_results(binary, extra_env=None, gtest_filter=None):
@@ -620,6 +674,7 @@ def cmd_meta(args):
                                    capture_output=True, text=True)
                 if r.returncode != 0:
                     problems.append(f"{n}: drifted from the solution: {r.stdout.strip()}")
+        problems += catalogue_problems(args.lab, args.binary)
         for p in problems:
             print("  " + p)
         write_meta(args, "references", args.lab, not problems and bool(made),

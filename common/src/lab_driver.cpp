@@ -17,6 +17,8 @@ const char* labDriverPathText(); // generated for each lab's test program (CgLab
 }
 
 std::string labDriverPath() {
+    // The grader links each submission's driver in a folder of its own and names it here.
+    if (const char* graded = std::getenv("CG_LAB_DRIVER"); graded && *graded) return graded;
     return detail::labDriverPathText();
 }
 namespace fs = std::filesystem;

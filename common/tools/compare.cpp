@@ -1,27 +1,86 @@
 // cg-compare A B: the grader's own image comparison, for students and for tools/labs.
 // Exit code 0: the images match within the thresholds; 1: they differ; 2: one is unreadable.
+//
+// cg-compare --estimate REF OUT: the z-test of a Monte Carlo estimate (OUT.exr and OUT.var.exr)
+// against a converged reference (REF.exr, REF.var.exr), as the tests run it (cg/estimate_check.h);
+// with --pictures DIR it leaves output.png, reference.png and z.png there.
 #include "cg/cli.h"
 #include "cg/compare.h"
 #include "cg/error.h"
+#include "cg/estimate_check.h"
+#include <filesystem>
 #include <iostream>
+
+namespace {
+
+int compareEstimates(const std::string& reference, const std::string& output,
+                     const cg::EstimateCheckParams& params, const std::string& pictures) {
+    cg::ImageEstimate ref, out;
+    try {
+        ref = cg::loadEstimate(reference);
+        out = cg::loadEstimate(output);
+    } catch (const std::exception& e) {
+        std::cerr << "cg-compare: " << e.what() << "\n";
+        return 2;
+    }
+    if (out.mean.width != ref.mean.width || out.mean.height != ref.mean.height ||
+        out.variance.width != ref.mean.width || out.variance.height != ref.mean.height) {
+        std::cout << output << ": the image is " << out.mean.width << " x " << out.mean.height
+                  << ", the reference " << ref.mean.width << " x " << ref.mean.height << "\n";
+        return 1;
+    }
+    const cg::EstimateVerdict v = cg::checkEstimate(out, ref, params);
+    std::cout << output << ": " << (v.passed ? v.whole : v.failure) << "\n"
+              << v.worstTile << "\n";
+    if (!pictures.empty()) {
+        std::filesystem::create_directories(pictures);
+        cg::saveImage(out.mean, pictures + "/output.png");
+        cg::saveImage(ref.mean, pictures + "/reference.png");
+        cg::saveImage(cg::zPicture(out, ref, params), pictures + "/z.png");
+    }
+    return v.passed ? 0 : 1;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app("Compare two images as the grader does", "cg-compare");
-    std::string reference, output, diff;
+    std::string reference, output, diff, pictures;
     cg::CompareThresholds t;
-    app.add_option("reference", reference, "Reference image")->required();
-    app.add_option("output", output, "Image to check")->required();
+    bool estimate = false;
+    cg::EstimateCheckParams params;
+    app.add_option("reference", reference, "Reference image (with --estimate: its base name)")
+        ->required();
+    app.add_option("output", output, "Image to check (with --estimate: its base name)")
+        ->required();
     app.add_option("--fail", t.failPerChannel, "Per-channel error a pixel may have")
         ->capture_default_str();
     app.add_option("--fraction", t.maxFailFraction, "Fraction of pixels allowed to fail")
         ->capture_default_str();
     app.add_option("--cap", t.hardCap, "Largest error allowed anywhere")->capture_default_str();
     app.add_option("--diff", diff, "Write the difference picture here when they differ");
+    app.add_flag("--estimate", estimate,
+                 "Z-test a Monte Carlo estimate (BASE.exr, BASE.var.exr) against a converged one");
+    app.add_option("--spp", params.spp, "With --estimate: samples per pixel of OUTPUT")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--reference-spp", params.referenceSpp, "With --estimate: of REFERENCE")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--tile", params.tileSize, "With --estimate: tile size in pixels")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--bound", params.zBound, "With --estimate: the bound on |z|")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--pictures", pictures,
+                   "With --estimate: write output.png, reference.png and z.png here");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
+    if (estimate) return compareEstimates(reference, output, params, pictures);
     cg::Image a, b;
     try {
         a = cg::loadImage(reference);

@@ -1,10 +1,18 @@
-"""The autograder (DESIGN.md, "Tests and grading").
+"""The autograder (common/README.md, "Grading").
 
-Grades one lab's student files: copies only those files into the build's grading flavour
-(build/grade-src/<lab>/), builds it, runs each rubric entry's tests in its own process with a
-wall-time, memory and output limit, and maps the results to points. A submission cannot
-replace tests, references or the framework, and whatever it writes into the source tree is
-detected and undone. Reports: text, a self-contained HTML page, Gradescope's results.json.
+Grades one lab's student files. The kit's own grading build (build/grade-src/<lab>/ holds the
+starter) is brought up to date first; then the submission's files are compiled in a sandbox,
+their includes checked, and linked into a folder of their own (the build is never changed by a
+submission). Each rubric entry runs in its own sandboxed process with a wall-time, memory and
+output limit; its tests report over a pipe the grader owns; its pictures are compared with the
+references by the grader, outside the sandbox. Reports: text, a self-contained HTML page,
+Gradescope's results.json.
+
+The sandbox is bubblewrap: the process sees the system's files, the lab's own folders (a copy,
+checked afterwards for changes) and nothing else of the kit: no solutions/, no hidden tests or
+references, no other lab, no grader; a private /tmp; no network; a PID namespace, so nothing it
+starts outlives its rubric entry; an unprivileged user. Where bubblewrap cannot run, the report
+says so in one line and the entries run with the process limits alone.
 
 Used through `tools/labs grade LAB`; the functions here are also used by tools/labs.py.
 """
@@ -16,10 +24,13 @@ import json
 import os
 import re
 import resource
+import shlex
 import shutil
 import signal
+import stat
 import subprocess
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -87,20 +98,6 @@ def rubric_problems(rubric, tests):
     return problems
 
 
-def list_tests(binary):
-    out = subprocess.run([str(binary), "--gtest_list_tests"], capture_output=True, text=True,
-                         timeout=60).stdout
-    tests, suite = [], None
-    for line in out.splitlines():
-        if not line.strip() or line.startswith("Running main"):
-            continue
-        if not line.startswith(" "):
-            suite = line.split("#")[0].strip()
-        else:
-            tests.append(suite + line.split("#")[0].strip())
-    return tests
-
-
 # ------------------------------------------------------------------------------ running
 
 def tree_snapshot(root):
@@ -131,14 +128,20 @@ def tampered(root, snap):
     return [str(p.relative_to(root)) for p in changed + added]
 
 
-def limit_resources(limits):
+def limit_resources(limits, new_session=True):
     def apply():
-        os.setsid()  # its own process group, so a timeout kills everything it started
+        if new_session:
+            os.setsid()  # its own process group, so a timeout kills everything it started
         mem = int(limits["memory_mb"]) << 20
         resource.setrlimit(resource.RLIMIT_AS, (mem, mem))
         out = int(limits["output_mb"]) << 20
         resource.setrlimit(resource.RLIMIT_FSIZE, (out, out))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+        if os.geteuid() == 0:
+            # For the sandbox's user, nobody, once bubblewrap has switched to it: a fork bomb
+            # stops at 512 processes. (Root itself is not held by it; an ordinary user's limit
+            # would count every process of theirs, so it is left alone.)
+            resource.setrlimit(resource.RLIMIT_NPROC, (512, 512))
     return apply
 
 
@@ -183,63 +186,608 @@ def failure_reason(failures, limits):
     return (reason[:400] + "...") if len(reason) > 400 else reason
 
 
-def run_group(binary, patterns, limits, env, root, log_dir, label):
-    """Runs the tests matching `patterns` in one limited process. Returns (status, detail,
-    {test: failure text or None})."""
+def list_tests(binary, limits=None):
+    """The test names of the kit's own grading build (linked with the starter, not with the
+    submission): the list each entry's reports are held against. Raises GradeError."""
+    try:
+        r = subprocess.run([str(binary), "--gtest_list_tests"], capture_output=True, text=True,
+                           timeout=60, preexec_fn=limit_resources(limits or DEFAULT_LIMITS))
+    except subprocess.TimeoutExpired:
+        raise GradeError(f"listing the tests of {binary.name} took over 60 s")
+    except OSError as e:
+        raise GradeError(f"cannot run {binary}: {e.strerror}")
+    if r.returncode != 0:
+        raise GradeError(f"{binary.name} --gtest_list_tests failed (exit {r.returncode}): "
+                         + (r.stderr.strip().splitlines() or ["no output"])[-1])
+    tests, suite = [], None
+    for line in r.stdout.splitlines():
+        if not line.strip() or line.startswith("Running main"):
+            continue
+        if not line.startswith(" "):
+            suite = line.split("#")[0].strip()
+        else:
+            tests.append(suite + line.split("#")[0].strip())
+    return tests
+
+
+class GradeError(Exception):
+    """A step of grading that failed for a reason the report states in one line."""
+
+
+# ------------------------------------------------------------------------------ sandbox
+
+NOBODY = 65534
+
+
+class Sandbox:
+    """bubblewrap, or the reason it cannot run here (then `ok` is False and `why` says why)."""
+
+    def __init__(self):
+        self.ok, self.why = False, ""
+        if os.environ.get("CG_GRADER_NO_SANDBOX"):
+            self.why = "the sandbox was turned off (CG_GRADER_NO_SANDBOX)"
+            return
+        self.bwrap = shutil.which("bwrap")
+        if not self.bwrap:
+            self.why = "bubblewrap (bwrap) is not installed"
+            return
+        # As root, bubblewrap itself runs as nobody, so the sandbox's user owns none of the
+        # files it can see (a user namespace of root's own would map its files to the sandbox).
+        self.prefix = []
+        if os.geteuid() == 0:
+            setpriv = shutil.which("setpriv")
+            if not setpriv:
+                self.why = "setpriv (util-linux) is missing, and the grader runs as root"
+                return
+            self.prefix = [setpriv, f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups",
+                           "--inh-caps=-all"]
+        try:
+            r = subprocess.run(self.command(["true"], env={}), capture_output=True, text=True,
+                               timeout=30)
+        except (OSError, subprocess.TimeoutExpired) as e:
+            self.why = f"bubblewrap cannot start: {e}"
+            return
+        if r.returncode != 0:
+            self.why = "bubblewrap cannot run here: " + " ".join(r.stderr.split())[:200]
+            return
+        self.ok = True
+
+    def give(self, path):
+        """Makes `path` (a scratch folder or file) the sandbox user's, so it can write there."""
+        if os.geteuid() != 0:
+            return
+        for dirpath, dirs, files in os.walk(path):
+            os.chown(dirpath, NOBODY, NOBODY)
+            for f in files:
+                os.chown(os.path.join(dirpath, f), NOBODY, NOBODY, follow_symlinks=False)
+        if os.path.isfile(path):
+            os.chown(path, NOBODY, NOBODY)
+
+    def command(self, argv, env, ro=(), rw=(), hide=(), cwd=None):
+        """The command line that runs `argv` in the sandbox: the system read-only, `ro` and
+        `rw` ((source, destination) pairs) bound in, `hide` (paths) covered by empty folders,
+        the environment exactly `env`."""
+        cmd = self.prefix + [self.bwrap, "--unshare-all", "--die-with-parent", "--new-session",
+                             "--clearenv"]
+        for top in ("/usr", "/etc"):
+            cmd += ["--ro-bind", top, top]
+        for top in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
+            if os.path.islink(top):
+                cmd += ["--symlink", os.readlink(top), top]
+            elif os.path.isdir(top):
+                cmd += ["--ro-bind", top, top]
+        cmd += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"]
+        for d in hide:
+            cmd += ["--tmpfs", str(d)]
+        for src, dst in ro:
+            cmd += ["--ro-bind", str(src), str(dst)]
+        for src, dst in rw:
+            cmd += ["--bind", str(src), str(dst)]
+        if cwd:
+            cmd += ["--chdir", str(cwd)]
+        for k, v in env.items():
+            cmd += ["--setenv", k, str(v)]
+        return cmd + [str(a) for a in argv]
+
+
+def sandbox_env(extra):
+    """The environment a submission's process gets: a few variables, never the grader's own."""
+    env = {"PATH": "/usr/local/bin:/usr/bin:/bin", "HOME": "/tmp", "TMPDIR": "/tmp",
+           "LANG": "C.UTF-8", "MESA_SHADER_CACHE_DISABLE": "true"}
+    for k in ("__EGL_VENDOR_LIBRARY_FILENAMES", "LP_NUM_THREADS", "GALLIUM_DRIVER",
+              "LIBGL_ALWAYS_SOFTWARE", "ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS"):
+        if k in os.environ:
+            env[k] = os.environ[k]
+    env.update(extra)
+    return env
+
+
+# ------------------------------------------------------------------------------ building
+
+def _tokens_paths(tok):
+    """The paths a command-line token may name: itself, the value after '=', '|'-lists."""
+    out = [tok]
+    if "=" in tok:
+        out += tok.split("=", 1)[1].split("|")
+    return out
+
+
+class SubmissionBuild:
+    """The grading build's commands that involve the student files, replayed on a submission's
+    copies in a scratch folder: compiles in the sandbox (after the include check), the archive
+    and the links outside it (they run no code of the submission). The kit's build is only read."""
+
+    def __init__(self, lab, build, scratch, sandbox, root=ROOT):
+        self.lab, self.build, self.scratch, self.sandbox, self.root = lab, Path(build), \
+            Path(scratch), sandbox, Path(root)
+        self.nn = lab["number"]
+        self.src = self.scratch / "src"
+        self.out = self.scratch / "b"  # the build's relative layout, for what the submission makes
+        self.test_binary = self.out / "bin" / f"lab{self.nn}_graded_tests"
+        self.driver = self.out / "bin" / f"{lab['id']}-graded"
+
+    def prepare_kit_build(self):
+        """The grading flavour as the kit has it (the starter's files in grade-src/), up to date:
+        everything a submission's objects are linked with, and the trusted list of tests."""
+        dest = self.build / "grade-src" / self.lab["id"]
+        dest.mkdir(parents=True, exist_ok=True)
+        for name in self.lab["student"]:
+            starter = self.root / "labs" / self.lab["id"] / name
+            if not (dest / name).exists() or (dest / name).read_bytes() != starter.read_bytes():
+                shutil.copyfile(starter, dest / name)
+        r = subprocess.run(["cmake", "--build", str(self.build), "--target",
+                            f"lab{self.nn}_graded_tests", "-j", str(os.cpu_count() or 2)],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            raise GradeError("the kit's own grading build failed (not the submission's fault): "
+                             + ((r.stdout + r.stderr).strip().splitlines() or ["?"])[-1])
+        if not shutil.which("ninja") or not (self.build / "build.ninja").exists():
+            raise GradeError("grading needs a Ninja build (tools/labs configures one when "
+                             "ninja-build is installed)")
+
+    def commands(self):
+        """[(kind, argv)] for the submission: kind is 'compile' or 'plain'."""
+        r = subprocess.run(["ninja", "-C", str(self.build), "-t", "commands",
+                            f"lab{self.nn}_graded_tests"], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise GradeError("ninja -t commands failed: " + r.stderr.strip()[:200])
+        grade_src = self.build / "grade-src" / self.lab["id"]
+        mapped = {str(grade_src / n): str(self.src / n) for n in self.lab["student"]}
+
+        def norm(p):
+            q = Path(p) if os.path.isabs(p) else self.build / p
+            return os.path.normpath(str(q))
+
+        def out_for(p):
+            q = norm(p)
+            if q not in mapped:
+                rel = os.path.relpath(q, self.build)
+                if rel.startswith(".."):
+                    raise GradeError(f"an output outside the build: {p}")
+                mapped[q] = str(self.out / rel)
+            return mapped[q]
+
+        result = []
+        for line in r.stdout.splitlines():
+            parts, cur = [], []
+            for t in shlex.split(line):
+                if t == "&&":
+                    parts.append(cur)
+                    cur = []
+                else:
+                    cur.append(t)
+            parts.append(cur)
+            for argv in parts:
+                argv = [t for t in argv if t != ":"]
+                if not argv:
+                    continue
+                if not any(norm(p) in mapped for t in argv for p in _tokens_paths(t)
+                           if p and not p.startswith("-")):
+                    continue  # the kit's own: already built
+                # Outputs first, so that a command's own output is never taken for an input.
+                new = list(argv)
+                for i, t in enumerate(argv):
+                    if i > 0 and argv[i - 1] in ("-o", "-MF", "-MT", "qc"):
+                        new[i] = out_for(t)
+                    elif t.startswith("-DOUT="):
+                        new[i] = "-DOUT=" + out_for(t[6:])
+                for i, t in enumerate(new):
+                    if i > 0 and argv[i - 1] in ("-o", "-MF", "-MT", "qc") or \
+                            t.startswith("-DOUT="):
+                        continue
+                    if "=" in t and not os.path.isabs(t) and not t.startswith("-D"):
+                        continue
+                    if t.startswith("-D") and "=" in t:
+                        key, val = t.split("=", 1)
+                        vals = [mapped.get(norm(v), v) if v else v for v in val.split("|")]
+                        new[i] = key + "=" + "|".join(vals)
+                    elif not t.startswith("-") and norm(t) in mapped:
+                        new[i] = mapped[norm(t)]
+                ccache = next((i for i, t in enumerate(new) if os.path.basename(t) == "ccache"),
+                              None)
+                if ccache is not None:
+                    new = new[ccache + 1:]  # no cache: nothing of a submission is kept
+                kind = "compile" if "-c" in new else "plain"
+                result.append((kind, new))
+        if not any(k == "compile" for k, _ in result):
+            raise GradeError("found no compile step for the student files in the build")
+        return result
+
+    def allowed_include(self, dep):
+        """A submission may include the lab's given headers, the framework's headers and the
+        system's: nothing else of the kit, and no path that climbs out with '..'."""
+        if not os.path.isabs(dep):
+            return ".." not in Path(dep).parts
+        p = os.path.normpath(dep)
+        roots = [self.root / "common" / "include", self.root / "labs" / self.lab["id"], self.src,
+                 Path("/usr")]
+        return any(p == str(r) or p.startswith(str(r) + os.sep) for r in roots)
+
+    def run_sandboxed(self, argv, limits, rw=()):
+        ro = [(self.root / "common" / "include", self.root / "common" / "include"),
+              (self.root / "labs" / self.lab["id"], self.root / "labs" / self.lab["id"]),
+              (self.src, self.src)]
+        hide = [self.root] + ([self.build] if not self.build.is_relative_to(self.root) else [])
+        if self.sandbox.ok:
+            cmd = self.sandbox.command(argv, sandbox_env({}), ro=ro, rw=rw, hide=hide,
+                                       cwd=self.scratch)
+        else:
+            cmd = argv
+        try:
+            return subprocess.run(cmd, capture_output=True, text=True, cwd=self.scratch,
+                                  timeout=limits.get("compile_timeout_s", 120),
+                                  preexec_fn=limit_resources(dict(limits, memory_mb=max(
+                                      int(limits["memory_mb"]), 4096)), new_session=False))
+        except subprocess.TimeoutExpired:
+            raise GradeError(f"does not compile: the compiler ran for over "
+                             f"{limits.get('compile_timeout_s', 120)} s")
+
+    def make(self, files, label, limits):
+        """Compiles and links the submission; returns None or the one-line reason it failed."""
+        self.src.mkdir(parents=True, exist_ok=True)
+        for name, path in files.items():
+            shutil.copyfile(path, self.src / name)
+        for d in (self.out, self.out / "bin"):
+            d.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(self.build / "bin" / "cg-source-root.txt",
+                        self.out / "bin" / "cg-source-root.txt")
+        os.chmod(self.scratch, 0o755)
+        cmds = self.commands()
+        for kind, argv in cmds:
+            outputs = [argv[i + 1] for i, t in enumerate(argv[:-1]) if t in ("-o", "-MF")]
+            outputs += [t[6:] for t in argv if t.startswith("-DOUT=")]
+            for o in outputs:
+                Path(o).parent.mkdir(parents=True, exist_ok=True)
+        self.sandbox.ok and self.sandbox.give(self.out)
+        for kind, argv in cmds:
+            if kind != "compile":
+                continue
+            source = next((t for t in argv if t.startswith(str(self.src) + os.sep)), None)
+            # The include check, from the preprocessor's own list of what the file reads
+            # (-MG: a header that does not exist is listed as written, not an error).
+            deps_cmd = [t for i, t in enumerate(argv) if t not in ("-c", "-MD") and
+                        not (i > 0 and argv[i - 1] in ("-o", "-MT", "-MF")) and
+                        t not in ("-o", "-MT", "-MF")]
+            r = self.run_sandboxed(deps_cmd + ["-M", "-MG"], limits)
+            deps = " ".join(r.stdout.replace("\\\n", " ").split(":", 1)[1:]).split()
+            for d in deps:
+                if d == source:
+                    continue
+                if not self.allowed_include(d):
+                    shown = d.replace(str(self.src) + os.sep, "")
+                    return (f"does not compile: {label}/{Path(source).name} includes {shown}, "
+                            "which a submission may not (only the lab's given headers, the "
+                            "framework's cg/ headers and the system's)")
+            out_dir = Path(argv[argv.index("-o") + 1]).parent
+            r = self.run_sandboxed(argv, limits, rw=[(out_dir, out_dir)])
+            if r.returncode != 0:
+                text = (r.stdout + r.stderr).replace(str(self.src) + os.sep, label + "/")
+                m = re.search(r"(\S+):(\d+):(?:\d+:)? (?:fatal )?error: (.*)", text)
+                if m:
+                    return f"does not compile: {m.group(1)}:{m.group(2)}: {m.group(3)}"
+                return "does not compile: " + (text.strip().splitlines() or ["(no output)"])[-1]
+        for kind, argv in cmds:
+            if kind == "compile":
+                continue
+            r = subprocess.run(argv, capture_output=True, text=True, cwd=self.build,
+                               timeout=300)
+            if r.returncode != 0:
+                text = r.stdout + r.stderr
+                m = re.search(r"(undefined reference to .*)", text)
+                if m:
+                    return f"does not link: {m.group(1)}"
+                m = re.search(r"(multiple definition of .*)", text)
+                if m:
+                    return f"does not link: {m.group(1)}"
+                return "does not build: " + (text.strip().splitlines() or ["(no output)"])[-1]
+        if not self.test_binary.exists() or not self.driver.exists():
+            return "does not build: the grading build made no test program"
+        return None
+
+
+# ------------------------------------------------------------------------------ image checks
+
+def load_catalogue(lab_id, root=ROOT):
+    """The committed catalogue of image checks (tests/<lab>/checks.json and hidden/checks.json,
+    written by `tools/labs refs --accept` from the solution): test -> [check]."""
+    cat = {}
+    for f in (root / "tests" / lab_id / "checks.json",
+              root / "tests" / lab_id / "hidden" / "checks.json"):
+        if f.exists():
+            try:
+                for test, checks in json.loads(f.read_text(encoding="utf-8")).items():
+                    cat.setdefault(test, []).extend(checks)
+            except (json.JSONDecodeError, AttributeError) as e:
+                raise GradeError(f"{f}: not a catalogue of image checks ({e})")
+    return cat
+
+
+def judge_images(test, checks, art, compare, root, limits):
+    """Decides each of `test`'s image checks from the picture its process wrote (in
+    art/<test>/<image>/), against the reference, with the catalogue's thresholds, outside the
+    sandbox. Returns [image record], and the first failure's reason (or None)."""
+    records, reason = [], None
+    tdir = art / test
+    wrote = {p.name for p in tdir.iterdir() if p.is_dir()} if tdir.is_dir() else set()
+    for c in checks:
+        d = tdir / c["image"]
+        d.mkdir(parents=True, exist_ok=True)
+        wrote.discard(c["image"])
+        ref = root / c["ref"]
+        if c["kind"] == "estimate":
+            have = (d / "output.exr").is_file() and (d / "output.var.exr").is_file()
+            cmd = [compare, "--estimate", ref, d / "output", "--spp", c["spp"],
+                   "--reference-spp", c["reference_spp"], "--tile", c["tile"],
+                   "--bound", c["z_bound"], "--pictures", d]
+            picture = "z.png"
+        else:
+            have = (d / "output.png").is_file()
+            cmd = [compare, ref, d / "output.png", "--fail", repr(c["fail_per_channel"]),
+                   "--fraction", repr(c["max_fail_fraction"]), "--cap", repr(c["hard_cap"]),
+                   "--diff", d / "diff.png"]
+            picture = "diff.png"
+            if ref.is_file():
+                shutil.copyfile(ref, d / "reference.png")
+        if not have:
+            rec = {"name": c["image"], "passed": False, "metric": "no picture was written",
+                   "dir": str(d)}
+        else:
+            try:
+                r = subprocess.run([str(x) for x in cmd], capture_output=True, text=True,
+                                   timeout=120, preexec_fn=limit_resources(limits))
+                first = (r.stdout.strip().splitlines() or [r.stderr.strip() or "?"])[0]
+                metric = first.split(": ", 1)[1] if ": " in first else first
+                rec = {"name": c["image"], "passed": r.returncode == 0, "metric": metric,
+                       "dir": str(d)}
+                if r.returncode == 2:
+                    rec["metric"] = "the picture cannot be read: " + r.stderr.strip()[:200]
+            except subprocess.TimeoutExpired:
+                rec = {"name": c["image"], "passed": False, "metric": "comparing took over 120 s",
+                       "dir": str(d)}
+        (d / "compare.txt").write_text(("pass" if rec["passed"] else "fail") + "\n" +
+                                       rec["metric"] + "\n", encoding="utf-8")
+        records.append(rec)
+        if not rec["passed"] and reason is None:
+            where = f"; see {d / picture}" if (d / picture).exists() else ""
+            reason = f"{c['image']}: {rec['metric']}{where}. {c.get('hint', '')}".strip()
+    for extra in sorted(wrote):
+        records.append({"name": extra, "passed": False, "dir": str(tdir / extra),
+                        "metric": "the grader has no record of this image check"})
+        reason = reason or (f"{extra}: the grader has no record of this image check (the "
+                            "instructor makes it with: tools/labs refs <lab> --accept)")
+    return records, reason
+
+
+def scrub(folder):
+    """Removes from a folder the submission wrote into anything but plain files and folders
+    (a link there could make the grader read, and the report show, a file of the kit's)."""
+    removed = []
+    for dirpath, dirs, files in os.walk(folder):
+        for name in dirs + files:
+            p = os.path.join(dirpath, name)
+            st = os.lstat(p)
+            if not (stat.S_ISREG(st.st_mode) or stat.S_ISDIR(st.st_mode)):
+                os.unlink(p)
+                removed.append(os.path.relpath(p, folder))
+        dirs[:] = [d for d in dirs if os.path.isdir(os.path.join(dirpath, d))
+                   and not os.path.islink(os.path.join(dirpath, d))]
+    return removed
+
+
+# ------------------------------------------------------------------------------ running
+
+def kit_copy(lab_id, dest, root=ROOT):
+    """The lab's folders as a submission's process sees them: labs/<lab>/ and tests/<lab>/
+    without hidden/, mutants/ or the rubric. Returns {relative path: bytes} of what it copied."""
+    files = {}
+    for top, skip in ((Path("labs") / lab_id, ()),
+                      (Path("tests") / lab_id, ("hidden", "mutants"))):
+        src = root / top
+        for dirpath, dirs, names in os.walk(src):
+            dirs[:] = [d for d in dirs if not (Path(dirpath) == src and d in skip)]
+            for n in names:
+                rel = (Path(dirpath) / n).relative_to(root)
+                if rel.name in ("rubric.json",) and rel.parent == Path("tests") / lab_id:
+                    continue
+                (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+                data = (root / rel).read_bytes()
+                (dest / rel).write_bytes(data)
+                files[str(rel)] = data
+        (dest / top).mkdir(parents=True, exist_ok=True)
+    return files
+
+
+def copy_changes(dest, files):
+    """The files of a kit copy that differ from what was copied, or were added or removed."""
+    now = {}
+    for dirpath, dirs, names in os.walk(dest):
+        for n in names:
+            p = Path(dirpath) / n
+            rel = str(p.relative_to(dest))
+            try:
+                now[rel] = p.read_bytes() if not p.is_symlink() else b"\0link"
+            except OSError:
+                now[rel] = b"\0unreadable"
+    return sorted(r for r in set(now) | set(files) if now.get(r) != files.get(r))
+
+
+class Channel:
+    """The pipe a test process reports over: one JSON line per test start and end."""
+    LIMIT = 8 << 20
+
+    def __init__(self):
+        self.r, self.w = os.pipe()
+        self.data, self.flooded = bytearray(), False
+        self.thread = threading.Thread(target=self._read, daemon=True)
+
+    def _read(self):
+        while True:
+            try:
+                chunk = os.read(self.r, 65536)
+            except OSError:
+                break
+            if not chunk:
+                break
+            if len(self.data) + len(chunk) > self.LIMIT:
+                self.flooded = True
+                continue  # keep draining, so the writer is never blocked
+            self.data += chunk
+
+    def start(self):
+        self.thread.start()
+        os.close(self.w)
+
+    def finish(self):
+        self.thread.join(timeout=5)
+        try:
+            os.close(self.r)
+        except OSError:
+            pass
+
+    def events(self):
+        out = []
+        for line in bytes(self.data).decode("utf-8", errors="replace").splitlines():
+            try:
+                e = json.loads(line)
+            except json.JSONDecodeError:
+                return out, f"a line that is not a report: {line[:80]!r}"
+            if not isinstance(e, dict) or not ({"start"} == set(e) or
+                                               {"end", "passed", "failures"} == set(e)):
+                return out, f"a report of the wrong shape: {line[:80]!r}"
+            out.append(e)
+        return out, None
+
+
+def check_reports(events, expected, rc):
+    """Holds a finished process's reports against the tests it was asked to run. Returns
+    (results {test: None or [failure texts]}, running test or None, tamper reason or None,
+    unfinished reason or None)."""
+    results, running, order = {}, None, []
+    for e in events:
+        if "start" in e:
+            running = e["start"]
+            continue
+        name = e["end"]
+        if name in results:
+            return results, None, f"{name} reported twice", None
+        if name not in expected:
+            return results, None, f"{name} is not one of the tests it was asked to run", None
+        if e["passed"] and e["failures"]:
+            return results, None, f"{name} reported as passed with failures", None
+        results[name] = None if e["passed"] else [str(f) for f in e["failures"]] or ["failed"]
+        order.append(name)
+        running = None
+    if order != [n for n in expected if n in results]:
+        return results, None, "the tests reported out of order", None
+    if rc is None or rc < 0:
+        return results, running, None, None  # the limits' verdict; reports up to there stand
+    missing = [n for n in expected if n not in results]
+    if missing:
+        if running:  # it left in the middle of a test: exit() or _exit() in the code under test
+            return results, running, None, (f"the test process exited (code {rc}) in the "
+                                            f"middle of {running}")
+        if not results and rc == 0:
+            return results, None, "no test reported over the grader's channel", None
+        return results, None, (f"exit status {rc}, but {len(missing)} of {len(expected)} tests "
+                               "never reported"), None
+    failed = sum(1 for v in results.values() if v is not None)
+    if rc not in (0, 1) or (rc == 0) != (failed == 0):
+        return results, None, f"exit status {rc} with {failed} failed test(s)", None
+    return results, None, None, None
+
+
+def run_group(binary, patterns, expected, limits, env, root, log_dir, label, lab_id=None,
+              sandbox=None, scratch=None, extra_ro=()):
+    """Runs the tests matching `patterns` (`expected`, in order) in one limited process, in the
+    sandbox when there is one. Returns (status, detail, {test: failure texts or None})."""
     log_dir.mkdir(parents=True, exist_ok=True)
-    json_out = log_dir / "results.json"
-    json_out.unlink(missing_ok=True)
     stdout = log_dir / "stdout.txt"
-    snap = tree_snapshot(root)
-    cmd = [str(binary), "--gtest_filter=" + ":".join(patterns), f"--gtest_output=json:{json_out}"]
+    art = Path(env["CG_TEST_OUT"])
+    art.mkdir(parents=True, exist_ok=True)
+    channel = Channel()
+    env = dict(env, CG_RESULT_FD=str(channel.w))
+    argv = [str(binary), "--gtest_filter=" + ":".join(patterns)]
+    snap, copy, copied = None, None, None
+    if sandbox and sandbox.ok:
+        copy = Path(scratch) / f"kit-{log_dir.name}"
+        shutil.rmtree(copy, ignore_errors=True)
+        copied = kit_copy(lab_id, copy, root)
+        sandbox.give(copy)
+        sandbox.give(art)
+        build = Path(binary).parent.parent
+        rw = [(copy / "labs" / lab_id, root / "labs" / lab_id),
+              (copy / "tests" / lab_id, root / "tests" / lab_id), (art, art)]
+        cmd = sandbox.command(argv, sandbox_env(env), ro=[(build / "bin", build / "bin")] +
+                              list(extra_ro), rw=rw, hide=[root], cwd=art)
+    else:
+        snap = tree_snapshot(root)
+        cmd = argv
+        env = dict(os.environ, **env)
     start = time.time()
     with open(stdout, "wb") as out:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, env=env,
-                                preexec_fn=limit_resources(limits), cwd=log_dir)
+        try:
+            proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, env=env if not
+                                    (sandbox and sandbox.ok) else {"PATH": os.environ.get(
+                                        "PATH", "/usr/bin:/bin")},
+                                    preexec_fn=limit_resources(limits), cwd=log_dir,
+                                    pass_fds=(channel.w,))
+        except OSError as e:
+            channel.finish()
+            return "crashed", f"the test program could not start: {e.strerror}", {}
+        channel.start()
         try:
             rc = proc.wait(timeout=limits["timeout_s"])
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
             rc = None
+    channel.finish()
     elapsed = time.time() - start
-    touched = tampered(root, snap)
-    results = {}
-    complete = False
-    if json_out.exists():
-        try:
-            data = json.loads(json_out.read_text(encoding="utf-8"))
-            for suite in data.get("testsuites", []):
-                for t in suite.get("testsuite", []):
-                    fails = t.get("failures", [])
-                    results[f"{suite['name']}.{t['name']}"] = (
-                        [gtest_text(f.get("failure", "")) for f in fails] if fails else None)
-            complete = True
-        except (json.JSONDecodeError, OSError):
-            pass
-    # Without the JSON (a crash, a timeout) the plain log still tells which tests finished,
-    # how, and which one was running when the process died.
-    running, current = None, []
-    try:
-        log = stdout.read_text(encoding="utf-8", errors="replace")
-    except OSError:
-        log = ""
-    for line in log.splitlines():
-        m = re.match(r"\[ RUN      \] (\S+)", line)
-        if m:
-            running, current = m.group(1), []
-            continue
-        m = re.match(r"\[ +(OK|FAILED) +\] (\S+)", line)
-        if m and running and m.group(2) == running:
-            if running not in results:
-                results[running] = None if m.group(1) == "OK" else ["\n".join(current)]
-            running = None
-        elif running:
-            current.append(line)
+    touched = tampered(root, snap) if snap is not None else \
+        copy_changes(copy, copied)
+    links = scrub(art)
+    if copy is not None:
+        shutil.rmtree(copy, ignore_errors=True)
+    events, bad_line = channel.events()
+    results, running, forged, unfinished = check_reports(events, expected, rc)
+    # A sandboxed process with a bad exit reports through bwrap: 128 + signal for a signal.
+    if sandbox and sandbox.ok and rc is not None and rc > 128:
+        rc = -(rc - 128)
     where = f" in {running}" if running else ""
     if touched:
-        return ("tampered", "changed files of the kit, which were restored: " +
+        return ("tampered", "changed files of the kit" +
+                (" (in its own copy: the kit itself is read-only to a submission): "
+                 if copy is not None else ", which were restored: ") +
                 ", ".join(touched[:5]), results)
+    if channel.flooded:
+        return ("tampered", "the test process's report was tampered with: over "
+                f"{Channel.LIMIT >> 20} MB on the grader's result channel", {})
+    if bad_line or forged:
+        return ("tampered", "the test process's report was tampered with: "
+                + (bad_line or forged), {})
+    if links:
+        return ("tampered", "left links among its pictures, which were removed: "
+                + ", ".join(links[:3]), results)
     if rc is None:
         return "timeout", f"timed out after {limits['timeout_s']} s{where}", results
     if rc < 0 and -rc == signal.SIGXFSZ:
@@ -247,100 +795,115 @@ def run_group(binary, patterns, limits, env, root, log_dir, label):
                 results)
     if rc < 0:
         return "crashed", f"crashed: {signal_name(-rc)}{where} (Task {label})", results
-    if not complete:
+    if unfinished or (rc > 1 and running):
+        return "crashed", unfinished or f"exited with code {rc}{where}", results
+    if rc not in (0, 1):
         tail = stdout.read_text(encoding="utf-8", errors="replace")[-300:].strip()
         return "crashed", f"exited with code {rc} before reporting results: {tail}", results
     return "ok", f"ran in {elapsed:.1f} s", results
 
 
-def build_submission(lab, source_files, build, submission_label):
-    """Copies the student files into the grading flavour and builds it. Returns None or a
-    one-line compile error."""
-    dest = build / "grade-src" / lab["id"]
-    dest.mkdir(parents=True, exist_ok=True)
-    for name, src in source_files.items():
-        shutil.copyfile(src, dest / name)  # a new mtime: make recompiles it
-    target = f"lab{lab['number']}_graded_tests"
-    r = subprocess.run(["cmake", "--build", str(build), "--target", target, "-j",
-                        str(os.cpu_count() or 2)], capture_output=True, text=True)
-    if r.returncode == 0:
-        return None
-    text = r.stdout + r.stderr
-    m = re.search(r"grade-src/[^/\s]+/([^:\s]+):(\d+):(?:\d+:)? (?:fatal )?error: (.*)", text)
-    if m:
-        return f"does not compile: {submission_label}/{m.group(1)}:{m.group(2)}: {m.group(3)}"
-    m = re.search(r"(undefined reference to .*)", text)
-    if m:
-        return f"does not link: {m.group(1)}"
-    return "does not build: " + (text.strip().splitlines() or ["(no output)"])[-1]
-
-
 def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
     """Grades `lab` (a manifest entry) from `submission` (a folder) or labs/<id>/. Returns
-    the report as a dict; writes artifacts under `out`."""
+    the report as a dict; writes artifacts under `out`. Never raises for a submission's fault:
+    every failure is a one-line reason in the report."""
     rubric = load_rubric(lab["id"], root)
     limits = rubric["limits"]
+    build = Path(build)
     src_dir = Path(submission) if submission else root / "labs" / lab["id"]
     label = str(submission) if submission else f"labs/{lab['id']}"
     files, missing = {}, []
     for name in lab["student"]:
         p = src_dir / name
-        if p.is_file():
+        if p.is_file() and not p.is_symlink():
             files[name] = p
         else:
             missing.append(name)
     out = Path(out or build / "grade" / lab["id"])
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
+    sandbox = Sandbox()
     report = {"lab": lab["id"], "title": lab["title"], "submission": label, "tasks": [],
-              "limits": limits, "started": time.strftime("%Y-%m-%d %H:%M:%S")}
-    error = None
-    if missing:
-        error = f"the submission has no {', '.join(missing)} (expected in {label}/)"
-    else:
-        error = build_submission(lab, files, build, label)
-    binary = build / "bin" / f"lab{lab['number']}_graded_tests"
-    tests = [] if error else list_tests(binary)
-    for i, entry in enumerate(rubric["tasks"]):
-        task = {"id": entry["id"], "title": entry["title"], "max": entry["points"],
-                "visibility": entry["visibility"], "score": 0.0, "checks": [], "status": ""}
-        report["tasks"].append(task)
-        if error:
-            task["status"] = error
-            continue
-        names = [n for n in tests if any(matches(p, n) for p in entry["tests"])]
-        art = out / "artifacts" / f"{i:02d}-{entry['id']}"
-        env = dict(os.environ, CG_TEST_OUT=str(art), CG_ARTIFACTS_ALWAYS="1", CG_QUIET="1")
-        env.pop("CG_REFS_OUT", None)
-        status, detail, results = run_group(binary, entry["tests"], limits, env, root,
-                                            out / "logs" / f"{i:02d}-{entry['id']}",
-                                            entry["id"])
-        task["status"] = detail if status != "ok" else ""
-        passed = 0
-        for n in names:
-            text = results.get(n, "not run")
-            ok = status == "ok" and n in results and text is None
-            passed += ok
-            if ok:
-                reason = ""
-            elif text not in ("not run", None):
-                reason = failure_reason(text, limits)  # it finished, and failed: say why
-            elif status != "ok":
-                reason = detail  # passed or never ran: the task's process failed as a whole
-            else:
-                reason = "did not run"
-            reason = reason.replace(f"build/grade-src/{lab['id']}/", label + "/")
-            check = {"test": n, "passed": ok, "reason": reason}
-            img = art / n
-            for cmp_file in sorted(img.glob("*/compare.txt")) if img.is_dir() else []:
-                lines = cmp_file.read_text(encoding="utf-8").splitlines()
-                check.setdefault("images", []).append({
-                    "name": cmp_file.parent.name, "passed": lines[0] == "pass",
-                    "metric": lines[1] if len(lines) > 1 else "",
-                    "dir": str(cmp_file.parent)})
-            task["checks"].append(check)
-        if status == "ok" and names:
-            task["score"] = round(entry["points"] * passed / len(names), 2)
+              "limits": limits, "started": time.strftime("%Y-%m-%d %H:%M:%S"),
+              "sandbox": "bubblewrap" if sandbox.ok else
+              f"none: {sandbox.why}; graded with the process limits alone"}
+    scratch = Path(tempfile.mkdtemp(prefix=f"cg-grade-{lab['id']}-"))
+    os.chmod(scratch, 0o755)
+    error, tests, catalogue = None, [], {}
+    try:
+        if missing:
+            error = f"the submission has no {', '.join(missing)} (expected in {label}/)"
+        else:
+            sb = SubmissionBuild(lab, build, scratch, sandbox, root)
+            sb.prepare_kit_build()
+            tests = list_tests(build / "bin" / f"lab{lab['number']}_graded_tests", limits)
+            catalogue = load_catalogue(lab["id"], root)
+            error = sb.make(files, label, limits)
+        compare = build / "bin" / "cg-compare"
+        if not error and catalogue and not compare.exists():
+            r = subprocess.run(["cmake", "--build", str(build), "--target", "cg-compare"],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                raise GradeError("cannot build cg-compare, the grader's image comparison")
+        for i, entry in enumerate(rubric["tasks"]):
+            task = {"id": entry["id"], "title": entry["title"], "max": entry["points"],
+                    "visibility": entry["visibility"], "score": 0.0, "checks": [], "status": ""}
+            report["tasks"].append(task)
+            if error:
+                task["status"] = error
+                continue
+            names = [n for n in tests if any(matches(p, n) for p in entry["tests"])]
+            art = out / "artifacts" / f"{i:02d}-{entry['id']}"
+            env = {"CG_TEST_OUT": str(art), "CG_ARTIFACTS_ALWAYS": "1", "CG_QUIET": "1",
+                   "CG_DEFER_IMAGES": "1", "CG_LAB_DRIVER": str(sb.driver)}
+            status, detail, results = run_group(
+                sb.test_binary, entry["tests"], names, limits, env, root,
+                out / "logs" / f"{i:02d}-{entry['id']}", entry["id"], lab["id"], sandbox,
+                scratch)
+            task["status"] = detail if status != "ok" else ""
+            passed = 0
+            for n in names:
+                text = results.get(n, "not run")
+                ok = status == "ok" and n in results and text is None
+                if text not in ("not run", None):
+                    reason = failure_reason(text, limits)  # it finished, and failed: say why
+                elif status != "ok":
+                    reason = detail  # passed or never ran: the task's process failed as a whole
+                elif n not in results:
+                    reason = "did not run"
+                else:
+                    reason = ""
+                images = []
+                if status in ("ok", "crashed", "timeout", "output") and n in catalogue:
+                    images, why = judge_images(n, catalogue[n], art, compare, root, limits)
+                    if ok and why:
+                        ok, reason = False, why
+                elif status == "ok" and (art / n).is_dir() and \
+                        any(p.is_dir() for p in (art / n).iterdir()):
+                    images, why = judge_images(n, [], art, compare, root, limits)
+                    if ok and why:
+                        ok, reason = False, why
+                passed += ok
+                for old in (f"build/grade-src/{lab['id']}/", f"grade-src/{lab['id']}/",
+                            str(sb.src) + "/"):
+                    reason = reason.replace(old, label + "/")
+                check = {"test": n, "passed": ok, "reason": reason}
+                if images:
+                    check["images"] = images
+                task["checks"].append(check)
+            if status == "ok" and names:
+                task["score"] = round(entry["points"] * passed / len(names), 2)
+    except (GradeError, RubricError) as e:
+        for t in report["tasks"]:
+            t["score"], t["status"] = 0.0, t["status"] or str(e)
+        done = {t["id"] + t["title"] for t in report["tasks"]}
+        for entry in rubric["tasks"][len(report["tasks"]):]:
+            report["tasks"].append({"id": entry["id"], "title": entry["title"],
+                                    "max": entry["points"], "visibility": entry["visibility"],
+                                    "score": 0.0, "checks": [], "status": str(e)})
+        report["error"] = str(e)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
     report["score"] = round(sum(t["score"] for t in report["tasks"]), 2)
     report["max_score"] = sum(t["max"] for t in report["tasks"])
     return report
