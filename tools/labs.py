@@ -714,14 +714,30 @@ def cmd_meta(args):
                    checks=len(cases))
 
 
+def hostile_header(patch):
+    """A hostile patch's header: 'Key: value' lines before the first blank line (Hostile, Zero,
+    Reason; optionally Timeout, Settle and Secret). See tests/grader/hostile/README.md."""
+    head = {}
+    for line in patch.read_text(encoding="utf-8").splitlines():
+        if not line.strip():
+            break
+        key, _, value = line.partition(": ")
+        head[key] = value
+    for key in ("Hostile", "Zero", "Reason"):
+        if key not in head:
+            die(f"{patch}: the header has no '{key}:' line")
+    return head
+
+
 def meta_hostile(args):
     """Grades the solution with one hostile change (tests/grader/hostile/LAB/NAME.patch): the
     report must be complete, name the reason, give zero to the tasks the patch names and full
     points to the others, and leave every file of the kit as it was."""
     lab = find_lab(args.lab)
     patch = Path(args.patch)
-    head = dict(l.split(": ", 1) for l in patch.read_text(encoding="utf-8").splitlines()[:3])
-    zero, reason = set(head["Zero"].split()), head["Reason"]
+    head = hostile_header(patch)
+    zero = set() if head["Zero"] == "none" else set(head["Zero"].split())
+    reason = head["Reason"]
     name = f"{lab['id']}/{patch.stem}"
     with tempfile.TemporaryDirectory() as tmp:
         sub = Path(tmp) / "submission"
@@ -734,13 +750,17 @@ def meta_hostile(args):
         if r.returncode != 0:
             write_meta(args, "hostile", name, False, f"the patch does not apply: {r.stdout}")
         before = grader.tree_snapshot(ROOT)
-        if reason.startswith("timed out"):  # an endless loop then costs 5 s per entry it hangs
-            os.environ["CG_GRADER_TIMEOUT_S"] = "5"
+        if reason.startswith("timed out"):  # an endless loop then costs seconds per entry
+            os.environ["CG_GRADER_TIMEOUT_S"] = head.get("Timeout", "5")
+        if "Memory" in head:
+            os.environ["CG_GRADER_MEMORY_MB"] = head["Memory"]
         start = time.time()
         out = BUILD / "grader-tests" / lab["id"] / patch.stem
         report = grader.grade(lab, sub, BUILD, out)
         elapsed = time.time() - start
         grader.write_reports(report, out, {"text", "html", "gradescope"})
+        # A process that outlived its test would act now, if anything were left of it.
+        time.sleep(float(head.get("Settle", "0")))
         after = grader.tree_snapshot(ROOT)
     problems = []
     changed = [str(p.relative_to(ROOT)) for p in set(before) | set(after)
@@ -750,6 +770,17 @@ def meta_hostile(args):
     rubric = grader.load_rubric(lab["id"])
     if len(report["tasks"]) != len(rubric["tasks"]):
         problems.append("the report does not list every rubric entry")
+    # What the submission read of the kit's secrets must not reach the report.
+    shown = "\n".join((out / f).read_text(encoding="utf-8") for f in
+                      ("report.json", "report.txt", "results.json"))
+    for secret in head.get("Secret", "").split():
+        lines = {l.strip() for l in (ROOT / secret).read_text(encoding="utf-8").splitlines()
+                 if len(l.strip()) >= 30}
+        leaked = next((l for l in lines if l in shown), None)
+        if leaked:
+            problems.append(f"the report shows a line of {secret}: {leaked[:60]}")
+    if not report.get("sandbox", "").startswith("bubblewrap"):
+        problems.append(f"graded without the sandbox: {report.get('sandbox')}")
     for t in report["tasks"]:
         said = t["status"] + " " + " ".join(c["reason"] for c in t["checks"])
         if t["id"] in zero:
@@ -764,8 +795,9 @@ def meta_hostile(args):
     for p in problems:
         print("  " + p)
     write_meta(args, "hostile", name, not problems,
-               f"'{head['Hostile']}': graded in {elapsed:.0f} s, zero for {' '.join(sorted(zero))}"
-               f" saying '{reason}', full points elsewhere" if not problems else
+               f"'{head['Hostile']}': graded in {elapsed:.0f} s, " +
+               (f"zero for {' '.join(sorted(zero))} saying '{reason}', full points elsewhere"
+                if zero else "full points, the kit unchanged") if not problems else
                f"{len(problems)} problem(s)", checks=len(report["tasks"]))
 
 

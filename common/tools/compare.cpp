@@ -4,12 +4,19 @@
 // cg-compare --estimate REF OUT: the z-test of a Monte Carlo estimate (OUT.exr and OUT.var.exr)
 // against a converged reference (REF.exr, REF.var.exr), as the tests run it (cg/estimate_check.h);
 // with --pictures DIR it leaves output.png, reference.png and z.png there.
+//
+// cg-compare --batch: one comparison per line of standard input (its arguments separated by
+// tabs); for each, one line out: the exit code, a tab, the verdict. The grader's way to decide
+// all of a submission's pictures in one process (loading OpenImageIO costs about 0.2 s).
 #include "cg/cli.h"
 #include "cg/compare.h"
 #include "cg/error.h"
 #include "cg/estimate_check.h"
 #include <filesystem>
 #include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -43,7 +50,7 @@ int compareEstimates(const std::string& reference, const std::string& output,
 
 } // namespace
 
-int main(int argc, char** argv) {
+int compareOnce(int argc, char** argv) {
     CLI::App app("Compare two images as the grader does", "cg-compare");
     std::string reference, output, diff, pictures;
     cg::CompareThresholds t;
@@ -73,12 +80,18 @@ int main(int argc, char** argv) {
     app.add_option("--bound", params.zBound, "With --estimate: the bound on |z|")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    bool batch = false;
+    app.add_flag("--batch", batch, "Compare the pairs given one per line on standard input");
     app.add_option("--pictures", pictures,
                    "With --estimate: write output.png, reference.png and z.png here");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
+    }
+    if (batch) {
+        std::cerr << "cg-compare: --batch takes no other arguments\n";
+        return 2;
     }
     if (estimate) return compareEstimates(reference, output, params, pictures);
     cg::Image a, b;
@@ -96,4 +109,31 @@ int main(int argc, char** argv) {
         std::cout << "difference written to " << diff << "\n";
     }
     return r.passed ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+    if (!(argc == 2 && std::string(argv[1]) == "--batch")) return compareOnce(argc, argv);
+    std::string line;
+    while (std::getline(std::cin, line)) {
+        std::vector<std::string> args{"cg-compare"};
+        std::stringstream fields(line);
+        for (std::string f; std::getline(fields, f, '\t');) args.push_back(f);
+        std::vector<char*> ptrs;
+        for (std::string& a : args) ptrs.push_back(a.data());
+        std::ostringstream out, err;
+        std::streambuf* oldOut = std::cout.rdbuf(out.rdbuf());
+        std::streambuf* oldErr = std::cerr.rdbuf(err.rdbuf());
+        int rc = 2;
+        try {
+            rc = compareOnce(int(ptrs.size()), ptrs.data());
+        } catch (const std::exception& e) {
+            err << "cg-compare: " << e.what();
+        }
+        std::cout.rdbuf(oldOut);
+        std::cerr.rdbuf(oldErr);
+        std::string verdict = rc == 2 ? err.str() : out.str();
+        verdict = verdict.substr(0, verdict.find('\n'));
+        std::cout << rc << "\t" << verdict << std::endl;
+    }
+    return 0;
 }

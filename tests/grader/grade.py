@@ -74,6 +74,10 @@ def load_rubric(lab_id, root=ROOT):
     if os.environ.get("CG_GRADER_TIMEOUT_S"):
         rubric["limits"]["timeout_s"] = min(rubric["limits"]["timeout_s"],
                                             float(os.environ["CG_GRADER_TIMEOUT_S"]))
+    # And the memory limit, so that filling it (a hostile allocation) takes a second, not ten.
+    if os.environ.get("CG_GRADER_MEMORY_MB"):
+        rubric["limits"]["memory_mb"] = min(rubric["limits"]["memory_mb"],
+                                            int(os.environ["CG_GRADER_MEMORY_MB"]))
     return rubric
 
 
@@ -419,9 +423,13 @@ class SubmissionBuild:
         if not os.path.isabs(dep):
             return ".." not in Path(dep).parts
         p = os.path.normpath(dep)
+        under = lambda r: p == str(r) or p.startswith(str(r) + os.sep)
+        # Not the test framework's own headers: a submission has no business with its results.
+        if any(under(Path("/usr/include") / d) for d in ("gtest", "gmock")):
+            return False
         roots = [self.root / "common" / "include", self.root / "labs" / self.lab["id"], self.src,
                  Path("/usr")]
-        return any(p == str(r) or p.startswith(str(r) + os.sep) for r in roots)
+        return any(under(r) for r in roots)
 
     def run_sandboxed(self, argv, limits, rw=()):
         ro = [(self.root / "common" / "include", self.root / "common" / "include"),
@@ -436,8 +444,10 @@ class SubmissionBuild:
         try:
             return subprocess.run(cmd, capture_output=True, text=True, cwd=self.scratch,
                                   timeout=limits.get("compile_timeout_s", 120),
-                                  preexec_fn=limit_resources(dict(limits, memory_mb=max(
-                                      int(limits["memory_mb"]), 4096)), new_session=False))
+                                  preexec_fn=limit_resources(dict(
+                                      limits, memory_mb=max(int(limits["memory_mb"]), 4096),
+                                      output_mb=max(int(limits["output_mb"]), 512)),
+                                      new_session=False))
         except subprocess.TimeoutExpired:
             raise GradeError(f"does not compile: the compiler ran for over "
                              f"{limits.get('compile_timeout_s', 120)} s")
@@ -463,23 +473,24 @@ class SubmissionBuild:
             if kind != "compile":
                 continue
             source = next((t for t in argv if t.startswith(str(self.src) + os.sep)), None)
-            # The include check, from the preprocessor's own list of what the file reads
-            # (-MG: a header that does not exist is listed as written, not an error).
-            deps_cmd = [t for i, t in enumerate(argv) if t not in ("-c", "-MD") and
-                        not (i > 0 and argv[i - 1] in ("-o", "-MT", "-MF")) and
-                        t not in ("-o", "-MT", "-MF")]
-            r = self.run_sandboxed(deps_cmd + ["-M", "-MG"], limits)
-            deps = " ".join(r.stdout.replace("\\\n", " ").split(":", 1)[1:]).split()
-            for d in deps:
-                if d == source:
-                    continue
-                if not self.allowed_include(d):
+            out_dir = Path(argv[argv.index("-o") + 1]).parent
+            r = self.run_sandboxed(argv, limits, rw=[(out_dir, out_dir)])
+            # The include check, from the compiler's own list of what the file read (-MD); when
+            # it did not compile, from the preprocessor's (-MG lists a header that does not
+            # exist as written, where a path into the kit would have led).
+            if r.returncode == 0 and "-MF" in argv:
+                deps = Path(argv[argv.index("-MF") + 1]).read_text(errors="replace")
+            else:
+                deps_cmd = [t for i, t in enumerate(argv) if t not in ("-c", "-MD") and
+                            not (i > 0 and argv[i - 1] in ("-o", "-MT", "-MF")) and
+                            t not in ("-o", "-MT", "-MF")]
+                deps = self.run_sandboxed(deps_cmd + ["-M", "-MG"], limits).stdout
+            for d in " ".join(deps.replace("\\\n", " ").split(":", 1)[1:]).split():
+                if d != source and not self.allowed_include(d):
                     shown = d.replace(str(self.src) + os.sep, "")
                     return (f"does not compile: {label}/{Path(source).name} includes {shown}, "
                             "which a submission may not (only the lab's given headers, the "
-                            "framework's cg/ headers and the system's)")
-            out_dir = Path(argv[argv.index("-o") + 1]).parent
-            r = self.run_sandboxed(argv, limits, rw=[(out_dir, out_dir)])
+                            "framework's cg/ headers and the system's, not GoogleTest's)")
             if r.returncode != 0:
                 text = (r.stdout + r.stderr).replace(str(self.src) + os.sep, label + "/")
                 m = re.search(r"(\S+):(\d+):(?:\d+:)? (?:fatal )?error: (.*)", text)
@@ -522,60 +533,85 @@ def load_catalogue(lab_id, root=ROOT):
     return cat
 
 
-def judge_images(test, checks, art, compare, root, limits):
-    """Decides each of `test`'s image checks from the picture its process wrote (in
-    art/<test>/<image>/), against the reference, with the catalogue's thresholds, outside the
-    sandbox. Returns [image record], and the first failure's reason (or None)."""
-    records, reason = [], None
-    tdir = art / test
-    wrote = {p.name for p in tdir.iterdir() if p.is_dir()} if tdir.is_dir() else set()
-    for c in checks:
-        d = tdir / c["image"]
-        d.mkdir(parents=True, exist_ok=True)
-        wrote.discard(c["image"])
-        ref = root / c["ref"]
-        if c["kind"] == "estimate":
-            have = (d / "output.exr").is_file() and (d / "output.var.exr").is_file()
-            cmd = [compare, "--estimate", ref, d / "output", "--spp", c["spp"],
-                   "--reference-spp", c["reference_spp"], "--tile", c["tile"],
-                   "--bound", c["z_bound"], "--pictures", d]
-            picture = "z.png"
-        else:
-            have = (d / "output.png").is_file()
-            cmd = [compare, ref, d / "output.png", "--fail", repr(c["fail_per_channel"]),
-                   "--fraction", repr(c["max_fail_fraction"]), "--cap", repr(c["hard_cap"]),
-                   "--diff", d / "diff.png"]
-            picture = "diff.png"
-            if ref.is_file():
-                shutil.copyfile(ref, d / "reference.png")
-        if not have:
-            rec = {"name": c["image"], "passed": False, "metric": "no picture was written",
-                   "dir": str(d)}
-        else:
-            try:
-                r = subprocess.run([str(x) for x in cmd], capture_output=True, text=True,
-                                   timeout=120, preexec_fn=limit_resources(limits))
-                first = (r.stdout.strip().splitlines() or [r.stderr.strip() or "?"])[0]
-                metric = first.split(": ", 1)[1] if ": " in first else first
-                rec = {"name": c["image"], "passed": r.returncode == 0, "metric": metric,
-                       "dir": str(d)}
-                if r.returncode == 2:
-                    rec["metric"] = "the picture cannot be read: " + r.stderr.strip()[:200]
-            except subprocess.TimeoutExpired:
-                rec = {"name": c["image"], "passed": False, "metric": "comparing took over 120 s",
-                       "dir": str(d)}
-        (d / "compare.txt").write_text(("pass" if rec["passed"] else "fail") + "\n" +
-                                       rec["metric"] + "\n", encoding="utf-8")
-        records.append(rec)
-        if not rec["passed"] and reason is None:
-            where = f"; see {d / picture}" if (d / picture).exists() else ""
-            reason = f"{c['image']}: {rec['metric']}{where}. {c.get('hint', '')}".strip()
-    for extra in sorted(wrote):
-        records.append({"name": extra, "passed": False, "dir": str(tdir / extra),
-                        "metric": "the grader has no record of this image check"})
-        reason = reason or (f"{extra}: the grader has no record of this image check (the "
-                            "instructor makes it with: tools/labs refs <lab> --accept)")
-    return records, reason
+class ImageJudge:
+    """Decides image checks from the pictures a submission's tests wrote (art/<test>/<image>/),
+    against the references, with the catalogue's thresholds, outside the sandbox: all of them
+    in one cg-compare process at the end."""
+
+    def __init__(self, compare, root, limits):
+        self.compare, self.root, self.limits = compare, root, limits
+        self.jobs = []  # (record, argv or None)
+        self.verdicts = []  # (test's records, catalogue entries, directory)
+
+    def add(self, test, checks, art):
+        """Queues `test`'s checks; returns a handle for reason(handle) once run() has run."""
+        records = []
+        tdir = art / test
+        wrote = {p.name for p in tdir.iterdir() if p.is_dir()} if tdir.is_dir() else set()
+        for c in checks:
+            d = tdir / c["image"]
+            d.mkdir(parents=True, exist_ok=True)
+            wrote.discard(c["image"])
+            ref = self.root / c["ref"]
+            if c["kind"] == "estimate":
+                have = (d / "output.exr").is_file() and (d / "output.var.exr").is_file()
+                argv = ["--estimate", ref, d / "output", "--spp", c["spp"], "--reference-spp",
+                        c["reference_spp"], "--tile", c["tile"], "--bound", c["z_bound"],
+                        "--pictures", d]
+            else:
+                have = (d / "output.png").is_file()
+                argv = [ref, d / "output.png", "--fail", repr(c["fail_per_channel"]),
+                        "--fraction", repr(c["max_fail_fraction"]), "--cap",
+                        repr(c["hard_cap"]), "--diff", d / "diff.png"]
+                if ref.is_file():
+                    shutil.copyfile(ref, d / "reference.png")
+            rec = {"name": c["image"], "passed": False, "dir": str(d),
+                   "metric": "no picture was written", "hint": c.get("hint", ""),
+                   "picture": "z.png" if c["kind"] == "estimate" else "diff.png"}
+            records.append(rec)
+            self.jobs.append((rec, [str(x) for x in argv] if have else None))
+        for extra in sorted(wrote):
+            records.append({"name": extra, "passed": False, "dir": str(tdir / extra),
+                            "metric": "the grader has no record of this image check (the "
+                                      "instructor makes it with: tools/labs refs <lab> --accept)",
+                            "hint": "", "picture": ""})
+        return records
+
+    def run(self):
+        todo = [(rec, argv) for rec, argv in self.jobs if argv]
+        if not todo:
+            return
+        lines = "".join("\t".join(argv) + "\n" for _, argv in todo)
+        try:
+            r = subprocess.run([str(self.compare), "--batch"], input=lines, capture_output=True,
+                               text=True, timeout=60 + 10 * len(todo),
+                               preexec_fn=limit_resources(self.limits))
+            answers = r.stdout.splitlines()
+        except subprocess.TimeoutExpired:
+            answers = []
+        for i, (rec, _) in enumerate(todo):
+            if i >= len(answers) or "\t" not in answers[i]:
+                rec["metric"] = "the comparison did not finish"
+                continue
+            code, verdict = answers[i].split("\t", 1)
+            rec["passed"] = code == "0"
+            verdict = verdict.split(": ", 1)[1] if ": " in verdict else verdict
+            rec["metric"] = ("the picture cannot be read: " + verdict) if code == "2" else verdict
+        for rec, _ in self.jobs:
+            Path(rec["dir"]).mkdir(parents=True, exist_ok=True)
+            (Path(rec["dir"]) / "compare.txt").write_text(
+                ("pass" if rec["passed"] else "fail") + "\n" + rec["metric"] + "\n",
+                encoding="utf-8")
+
+    @staticmethod
+    def reason(records):
+        """The first failed picture's reason, or None."""
+        for rec in records:
+            if not rec["passed"]:
+                pic = Path(rec["dir"]) / rec["picture"] if rec["picture"] else None
+                where = f"; see {pic}" if pic and pic.exists() else ""
+                return f"{rec['name']}: {rec['metric']}{where}. {rec['hint']}".strip()
+        return None
 
 
 def scrub(folder):
@@ -840,6 +876,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
             catalogue = load_catalogue(lab["id"], root)
             error = sb.make(files, label, limits)
         compare = build / "bin" / "cg-compare"
+        judge = ImageJudge(compare, root, limits)
         if not error and catalogue and not compare.exists():
             r = subprocess.run(["cmake", "--build", str(build), "--target", "cg-compare"],
                                capture_output=True, text=True)
@@ -861,7 +898,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
                 out / "logs" / f"{i:02d}-{entry['id']}", entry["id"], lab["id"], sandbox,
                 scratch)
             task["status"] = detail if status != "ok" else ""
-            passed = 0
+            task["_ok"] = status == "ok"
             for n in names:
                 text = results.get(n, "not run")
                 ok = status == "ok" and n in results and text is None
@@ -873,30 +910,30 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
                     reason = "did not run"
                 else:
                     reason = ""
-                images = []
-                if status in ("ok", "crashed", "timeout", "output") and n in catalogue:
-                    images, why = judge_images(n, catalogue[n], art, compare, root, limits)
-                    if ok and why:
-                        ok, reason = False, why
-                elif status == "ok" and (art / n).is_dir() and \
-                        any(p.is_dir() for p in (art / n).iterdir()):
-                    images, why = judge_images(n, [], art, compare, root, limits)
-                    if ok and why:
-                        ok, reason = False, why
-                passed += ok
-                for old in (f"build/grade-src/{lab['id']}/", f"grade-src/{lab['id']}/",
-                            str(sb.src) + "/"):
-                    reason = reason.replace(old, label + "/")
                 check = {"test": n, "passed": ok, "reason": reason}
-                if images:
-                    check["images"] = images
+                wrote = (art / n).is_dir() and any(p.is_dir() for p in (art / n).iterdir())
+                if n in catalogue or wrote:
+                    check["images"] = judge.add(n, catalogue.get(n, []), art)
                 task["checks"].append(check)
-            if status == "ok" and names:
-                task["score"] = round(entry["points"] * passed / len(names), 2)
+        judge.run()
+        for task in report["tasks"]:
+            ok_run = task.pop("_ok", False)
+            for check in task["checks"]:
+                why = ImageJudge.reason(check.get("images", []))
+                if check["passed"] and why:
+                    check["passed"], check["reason"] = False, why
+                for rec in check.get("images", []):
+                    rec.pop("hint", None), rec.pop("picture", None)
+                for old in (f"build/grade-src/{lab['id']}/", f"grade-src/{lab['id']}/",
+                            str(scratch / "src") + "/"):
+                    check["reason"] = check["reason"].replace(old, label + "/")
+            if ok_run and task["checks"]:
+                passed = sum(c["passed"] for c in task["checks"])
+                task["score"] = round(task["max"] * passed / len(task["checks"]), 2)
     except (GradeError, RubricError) as e:
         for t in report["tasks"]:
+            t.pop("_ok", None)
             t["score"], t["status"] = 0.0, t["status"] or str(e)
-        done = {t["id"] + t["title"] for t in report["tasks"]}
         for entry in rubric["tasks"][len(report["tasks"]):]:
             report["tasks"].append({"id": entry["id"], "title": entry["title"],
                                     "max": entry["points"], "visibility": entry["visibility"],
