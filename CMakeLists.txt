@@ -202,7 +202,22 @@ if(CG_HAVE_SOLUTIONS)
                      --lab 03-durer --out ${CMAKE_BINARY_DIR}/gradescope-check)
     add_test(NAME meta.compare_exit_codes
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta compare)
-    set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes
+    # Every book citation (§N.M, Eq. N.M, Figure N.M, ...) in handouts/, labs/, solutions/,
+    # tests/, common/ and README.md names a section of handouts/book/contents.txt (the rule is
+    # in tools/labs.py, meta_citations). The planted fixture (tools/fixtures/citations/) proves
+    # the check bites: the self-test wants exactly its expected.txt, and the plain check on it
+    # must fail.
+    add_test(NAME meta.citations
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations)
+    add_test(NAME meta.citations.planted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
+                     --self-test)
+    add_test(NAME meta.citations.planted_fails
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
+                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/citations)
+    set_tests_properties(meta.citations.planted_fails PROPERTIES WILL_FAIL TRUE)
+    set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes meta.citations
+                         meta.citations.planted meta.citations.planted_fails
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

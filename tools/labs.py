@@ -644,6 +644,8 @@ def cmd_meta(args):
         meta_release(args)
     elif args.kind == "gradescope":
         meta_gradescope(args)
+    elif args.kind == "citations":
+        meta_citations(args)
     elif args.kind == "compare":
         # The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable.
         ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
@@ -657,6 +659,105 @@ def cmd_meta(args):
         write_meta(args, "compare", "exit-codes", got == [c[2] for c in cases],
                    f"exit codes {got} for same / different / unreadable (want 0, 1, 2)",
                    checks=len(cases))
+
+
+def meta_citations(args):
+    """Every citation of the book names something it has (DESIGN.md: Citations). A section
+    (§N, §N.M, §N.M.K, and the far end of a range such as §7.6-7.10 or a list after §§) must
+    be in the kit's copy of the contents, handouts/book/contents.txt. An equation, figure,
+    table, listing or (inline) exercise numbered N.M must be in an existing chapter N, and when
+    its line cites sections too, one of them must be in chapter N: the section is where a
+    reader looks for it. Prints file:line and the bad citation for each problem. With --root
+    DIR it checks the folders under DIR instead of the kit and only prints (exit 1 on any
+    problem); --self-test runs it on the planted fixture tools/fixtures/citations/ and passes
+    when it reports exactly the lines listed in that fixture's expected.txt."""
+    contents = ROOT / "handouts" / "book" / "contents.txt"
+    sections = {}
+    for line in contents.read_text(encoding="utf-8").splitlines():
+        m = re.match(r"\s*(\d+(?:\.\d+){0,2})\s+(.*?)\s+\(p\. \d+\)\s*$", line)
+        if m:
+            sections[m.group(1)] = m.group(2)
+    chapters = {s for s in sections if "." not in s}
+    num = r"\d+(?:\.\d+){0,2}(?![.\d]*\d)"
+    sect_re = re.compile(r"(§§?)\s*(" + num + r")((?:\s*(?:-|–|—|,\s*|\band\b|\bor\b)\s*"
+                         r"\d+\.\d+(?:\.\d+)?(?![.\d]*\d))*)")
+    more_re = re.compile(r"(-|–|—|,|\band\b|\bor\b)\s*(\d+\.\d+(?:\.\d+)?)")
+    thing_re = re.compile(r"\b(Eqs?\.|Equations?|Figures?|Fig\.|Tables?|Listings?|"
+                          r"Inline Exercises?|Inline Ex\.|Exercises?)\s*\(?(\d+)\.(\d+)\b")
+    text_ext = {".md", ".txt", ".cpp", ".h", ".hpp", ".c", ".cmake", ".json", ".patch", ".py",
+                ".vert", ".frag", ".glsl", ".geom", ".comp", ".html", ".csv", ".sh", ".in"}
+
+    def files(root):
+        for top in ("handouts", "labs", "solutions", "tests", "common"):
+            for p in sorted((root / top).rglob("*")):
+                if p.is_file() and (p.suffix in text_ext or p.name == "CMakeLists.txt") \
+                        and p != contents:
+                    yield p
+        if (root / "README.md").is_file():
+            yield root / "README.md"
+
+    def check(root):
+        problems, count = [], 0
+        for p in files(root):
+            text = p.read_text(encoding="utf-8", errors="replace")
+            for i, line in enumerate(text.splitlines(), 1):
+                where = f"{p.relative_to(root)}:{i}"
+                cited = []
+                for m in sect_re.finditer(line):
+                    nums = [m.group(2)]
+                    if m.group(3):
+                        for k in more_re.finditer(m.group(3)):
+                            # after a lone §, a comma or "and" lists more only if it is §§
+                            if k.group(1) in "-–—" or m.group(1) == "§§":
+                                nums.append(k.group(2))
+                    for n in nums:
+                        count += 1
+                        cited.append(n)
+                        if n not in sections:
+                            ch = n.split(".")[0]
+                            hint = (f"chapter {ch} has no such section" if ch in chapters
+                                    else "the book has 38 chapters")
+                            problems.append(f"{where}: §{n} is not in the book's contents "
+                                            f"({hint}; see handouts/book/contents.txt)")
+                for m in thing_re.finditer(line):
+                    count += 1
+                    what, ch = f"{m.group(1)} {m.group(2)}.{m.group(3)}", m.group(2)
+                    if ch not in chapters:
+                        problems.append(f"{where}: {what}: the book has no chapter {ch}")
+                    elif cited and not any(c.split(".")[0] == ch for c in cited):
+                        problems.append(f"{where}: {what} is cited beside "
+                                        + ", ".join("§" + c for c in cited)
+                                        + f" only: it is in chapter {ch}, so cite its section "
+                                        f"there")
+        return problems, count
+
+    if args.self_test:
+        fixture = ROOT / "tools" / "fixtures" / "citations"
+        want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
+                if l.strip()]
+        got, count = check(fixture)
+        print("the check on the planted fixture says:")
+        for g in got:
+            print("  " + g)
+        missed = [w for w in want if w not in got]
+        extra = [g for g in got if g not in want]
+        for w in missed:
+            print("  MISSED (planted, not reported): " + w)
+        for g in extra:
+            print("  UNEXPECTED: " + g)
+        write_meta(args, "citations", "planted", not missed and not extra and bool(want),
+                   f"{len(got)} of {len(want)} planted bad citations reported at their "
+                   f"file:line, {len(extra)} unexpected", checks=count)
+    root = Path(args.root).resolve() if args.root else ROOT
+    problems, count = check(root)
+    for p in problems:
+        print(p)
+    if args.root:
+        print(f"{count} citations, {len(problems)} problem(s)")
+        sys.exit(1 if problems else 0)
+    write_meta(args, "citations", "kit", not problems,
+               f"{count} citations checked against handouts/book/contents.txt, "
+               f"{len(problems)} problem(s)", checks=count)
 
 
 def meta_hostile(args):
@@ -906,7 +1007,7 @@ def main():
     c.add_argument("--seeds", type=int, default=20)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
-                                    "gradescope", "compare"])
+                                    "gradescope", "compare", "citations"])
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")
@@ -917,6 +1018,8 @@ def main():
     m.add_argument("--refs")
     m.add_argument("--stage")
     m.add_argument("--out")
+    m.add_argument("--root")  # citations: check the folders under this one instead of the kit
+    m.add_argument("--self-test", action="store_true")  # citations: on the planted fixture
     argv = sys.argv[1:]
     lab_flags = []
     if "--" in argv:  # everything after -- belongs to the lab's program
