@@ -25,7 +25,7 @@ HandAngles handAngles(double hours, double minutes) {
     CG_TODO("Task 02.1: the hour and minute hands' angles, clockwise from 12:00, in [0, 360)");
 }
 
-// Task 02.2 (§2.5): p' = M p, so the transform applied first stands on the right.
+// Task 02.2 (§2.4.5): p' = M p, so the transform applied first stands on the right.
 Mat3 scaleThenTranslate(Vec2 s, Vec2 t) {
     CG_TODO("Task 02.2: scale by s, then translate by t");
 }
@@ -40,13 +40,13 @@ std::vector<WorldShape> flatten(const Node& root) {
     CG_TODO("Task 02.3: visit the tree, composing transforms on the way down");
 }
 
-// Task 02.4 (§2.3): scale by mmPerUnit, then flip y so that design y = 0 (the top of the page)
+// Task 02.4 (§2.4.4-2.4.5): scale by mmPerUnit, then flip y, so design y = 0 (the top of the page)
 // lands on paper y = paperHeightMm.
 Mat3 designToPaper(double mmPerUnit, double paperHeightMm) {
     CG_TODO("Task 02.4: design units (y down) to paper mm (y up)");
 }
 
-// Task 02.5 (§2.5): size the template first (width across, length along), then turn it; the
+// Task 02.5 (§2.4.6): size the template first (width across, length along), then turn it; the
 // other order would stretch an already-turned hand along the page's axes.
 Mat3 handTransform(double clockwiseDegrees, double width, double length) {
     CG_TODO("Task 02.5: size the hand template, then turn it");

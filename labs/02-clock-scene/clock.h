@@ -87,7 +87,7 @@ struct HandAngles {
 // allowed); anything else, or a value that is not finite, throws cg::InputError.
 HandAngles handAngles(double hours, double minutes);
 
-// Task 02.2 (§2.5): the two orders of a scale and a translation, as one matrix each.
+// Task 02.2 (§2.4.5): the two orders of a scale and a translation, as one matrix each.
 // scaleThenTranslate: first scale by s (about the origin), then translate by t.
 // translateThenScale: first translate by t, then scale by s (the translation is scaled too).
 Mat3 scaleThenTranslate(Vec2 s, Vec2 t);
@@ -100,12 +100,12 @@ Mat3 translateThenScale(Vec2 s, Vec2 t);
 // shapes are drawn on top).
 std::vector<WorldShape> flatten(const Node& root);
 
-// Task 02.4 (§2.3): design units (y down, origin at the top left of the page) to paper
+// Task 02.4 (§2.4.4-2.4.5): design units (y down, origin at the top left of the page) to paper
 // millimetres (y up, origin at the bottom left), for a page `paperHeightMm` tall on which one
 // design unit is `mmPerUnit` millimetres.
 Mat3 designToPaper(double mmPerUnit, double paperHeightMm);
 
-// Task 02.5 (§2.5): the transform of a hand instance. The hand template points from the
+// Task 02.5 (§2.4.6): the transform of a hand instance. The hand template points from the
 // origin to (0, -1) (to 12:00, y is down) and is 1 unit wide; the instance must be `width`
 // wide and `length` long, turned `clockwiseDegrees` about the clock's centre.
 Mat3 handTransform(double clockwiseDegrees, double width, double length);

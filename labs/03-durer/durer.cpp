@@ -30,7 +30,7 @@ glm::vec2 viewSquareToUnit(glm::vec2 q, const ViewSquare& view) {
     CG_TODO("Task 03.2: flip x and normalize the view square to [0,1]^2");
 }
 
-// Task 03.3 (§3.5): projecting both ends of an edge and joining them is only right when the
+// Task 03.3 (§3.3.1): projecting both ends of an edge and joining them is only right when the
 // whole edge is in front of the eye. Keep the part with z >= nearZ; false if none is left.
 bool clipToNearPlane(glm::vec3& a, glm::vec3& b, float nearZ) {
     CG_TODO("Task 03.3: clip segment ab to the half-space z >= nearZ");
@@ -42,7 +42,7 @@ void drawEdgeTable(const Model& model, const ViewSquare& view, cg::Canvas& canva
     CG_TODO("Task 03.3: draw every edge of the edge table");
 }
 
-// Task 03.4 (§3.4): the file is a sequence of tagged sections, '#' starting a comment:
+// Task 03.4 (§3.5): the file is a sequence of tagged sections, '#' starting a comment:
 //   nVerts: N      then vertTable: and N lines "x y z"
 //   nEdges: M      then edgeTable: and M lines "i j"   (0-based vertex indices)
 // On any problem throw cg::InputError(fileName, lineNumber, "what is wrong").
@@ -50,7 +50,7 @@ Model parseModel(std::istream& in, const std::string& fileName) {
     CG_TODO("Task 03.4: read nVerts, vertTable, nEdges and edgeTable");
 }
 
-// Task 03.5 (§3.4): rotate every vertex by angle 2*pi*frame/frameCount about the vertical axis
+// Task 03.5 (§3.5): rotate every vertex by angle 2*pi*frame/frameCount about the vertical axis
 // through the centre of the model's bounding box; the edges stay as they are.
 Model turntableFrame(const Model& model, int frame, int frameCount) {
     CG_TODO("Task 03.5: turn the model about its vertical axis");

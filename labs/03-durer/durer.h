@@ -40,7 +40,7 @@ glm::vec2 projectToPicturePlane(glm::vec3 p);
 // view.max.x on u = 0; view.min.y on v = 0, view.max.y on v = 1.
 glm::vec2 viewSquareToUnit(glm::vec2 q, const ViewSquare& view);
 
-// Task 03.3 (§3.5, Inline Exercise 3.4): keeps the part of segment ab with z >= nearZ, moving the
+// Task 03.3 (§3.3.1, Inline Exercise 3.4): keeps the part of ab with z >= nearZ, moving the
 // endpoint with z < nearZ onto the plane z = nearZ (its z exactly nearZ). Returns false,
 // leaving a and b as they were, when nothing is left.
 bool clipToNearPlane(glm::vec3& a, glm::vec3& b, float nearZ = kNearZ);
@@ -49,11 +49,11 @@ bool clipToNearPlane(glm::vec3& a, glm::vec3& b, float nearZ = kNearZ);
 // square point scaled to the paper: (u * canvas.widthMm(), v * canvas.heightMm()).
 void drawEdgeTable(const Model& model, const ViewSquare& view, cg::Canvas& canvas);
 
-// Task 03.4 (§3.4): reads the tagged model format (nVerts:, vertTable:, nEdges:, edgeTable:,
+// Task 03.4 (§3.5): reads the tagged model format (nVerts:, vertTable:, nEdges:, edgeTable:,
 // '#' comments). Throws cg::InputError(fileName, line, message) on any malformed input.
 Model parseModel(std::istream& in, const std::string& fileName);
 
-// Task 03.5 (§3.4): frame `frame` of `frameCount` of a turntable: the model turned about the
+// Task 03.5 (§3.5): frame `frame` of `frameCount` of a turntable: the model turned about the
 // vertical line (parallel to y) through the centre of its bounding box, by 2*pi*frame/frameCount
 // radians: the right-handed rotation about +y, so a quarter turn takes +x to -z.
 Model turntableFrame(const Model& model, int frame, int frameCount);

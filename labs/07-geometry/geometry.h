@@ -1,4 +1,4 @@
-// Lab 07-geometry: the essential geometry of 2-space and 3-space (book chapter 7, §7.6-7.9).
+// Lab 07-geometry: the essential geometry of 2-space and 3-space (book chapter 7, §7.6-7.10).
 //
 // Lines in two forms and where they meet, rays against planes and spheres, barycentric
 // coordinates, the inside of a polygon by its winding number, and the signed area and normal of
@@ -51,12 +51,12 @@ struct LineIntersection {
 // dot(normal, X) - offset is positive for points X on the left of the direction.
 ImplicitLine2 implicitForm(const Line2& line);
 
-// Task 07.1 (§7.6): where two parametric lines meet. Parallel when their directions are (see
+// Task 07.1 (§7.7): where two parametric lines meet. Parallel when their directions are (see
 // kParallelSine); Coincident when they are parallel and b.point also lies on line a, by the same
 // test applied to a.direction and b.point - a.point (or b.point == a.point).
 LineIntersection intersectLines(const Line2& a, const Line2& b);
 
-// Task 07.1 (§7.6): where two implicit lines meet, or nullopt when they are parallel or the
+// Task 07.1 (§7.7): where two implicit lines meet, or nullopt when they are parallel or the
 // same line (normals parallel by the kParallelSine test).
 std::optional<glm::dvec2> intersectLines(const ImplicitLine2& a, const ImplicitLine2& b);
 
@@ -79,7 +79,7 @@ struct Plane {
     glm::dvec3 normal{0.0, 0.0, 1.0};
 };
 
-// Task 07.2 (§7.7.1): the t >= 0 at which the ray meets the plane. nullopt when it does not:
+// Task 07.2 (§7.8.1): the t >= 0 at which the ray meets the plane. nullopt when it does not:
 // the ray is parallel to the plane (also when it lies in it), the plane is behind the origin
 // (t < 0), or the meeting point is so far away that t is not a finite double.
 std::optional<double> intersectRayPlane(const Ray& ray, const Plane& plane);
@@ -96,7 +96,7 @@ template <typename T> struct SphereHits {
     T tFar = T(0);    // and where it leaves: tNear <= tFar. Either may be negative (behind origin)
 };
 
-// Task 07.3 (§7.7.2): where the line of the ray meets the sphere. Written once for float and
+// Task 07.3 (§7.8.2): where the line of the ray meets the sphere. Written once for float and
 // double. It must stay accurate when the sphere is small and far away compared with its size
 // (radius 1e-3 at distance 1e3, radius 1 at 1e4): within a few units in the last place of t.
 template <typename T>
@@ -109,7 +109,7 @@ SphereHits<T> intersectRaySphere(const RayT<T>& ray, const SphereT<T>& sphere);
 // line up to rounding. A degenerate triangle has no barycentric coordinates.
 constexpr double kDegenerateTriangle = 1e-12;
 
-// Task 07.4 (§7.8.1): the barycentric coordinates (alpha, beta, gamma) of p in triangle abc:
+// Task 07.4 (§7.9.1): the barycentric coordinates (alpha, beta, gamma) of p in triangle abc:
 // p == alpha a + beta b + gamma c and alpha + beta + gamma == 1, whichever way abc turns. All
 // three are >= 0 inside and on the triangle; one or two are negative outside. nullopt when the
 // triangle is degenerate.
@@ -121,7 +121,7 @@ std::optional<glm::dvec3> barycentric(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, 
 // itself, turn either way, repeat vertices; fewer than 3 vertices enclose nothing.
 using Polygon = std::vector<glm::dvec2>;
 
-// Task 07.5 (§7.9.1, §7.9.2): how many times the polygon winds counter-clockwise around p
+// Task 07.5 (§7.10.1, §7.10.2): how many times the polygon winds counter-clockwise around p
 // (clockwise turns count -1). Points exactly on an edge follow one documented rule, the one
 // rasterizers use for pixels on shared edges: an edge counts when it crosses the horizontal
 // line through p half-open (lower end.y <= p.y < upper end.y) and lies strictly to the right
@@ -130,19 +130,19 @@ using Polygon = std::vector<glm::dvec2>;
 // (say, triangles sharing edges) contain each of its points exactly once, rounding included.
 int windingNumber(glm::dvec2 p, const Polygon& polygon);
 
-// §7.9.2: which points a nonsimple polygon encloses. EvenOdd: an odd winding number (a ray from
+// §7.10.2: which points a nonsimple polygon encloses. EvenOdd: an odd winding number (a ray from
 // p crosses the polygon an odd number of times). Nonzero: a winding number other than 0.
 enum class FillRule { EvenOdd, Nonzero };
 
-// Task 07.5 (§7.9.2): whether p is inside the polygon under the given rule.
+// Task 07.5 (§7.10.2): whether p is inside the polygon under the given rule.
 bool insidePolygon(glm::dvec2 p, const Polygon& polygon, FillRule rule);
 
-// Task 07.6 (§7.9.3): the signed area: positive when the polygon turns counter-clockwise. For a
+// Task 07.6 (§7.10.3): the signed area: positive when the polygon turns counter-clockwise. For a
 // polygon that crosses itself, each region counts as many times as the polygon winds around it.
 // It must keep its digits far from the origin (a unit square at (1e8, 1e8) has area 1).
 double signedArea(const Polygon& polygon);
 
-// Task 07.7 (§7.9.4): Newell's vector area of a polygon in space: perpendicular to its plane,
+// Task 07.7 (§7.10.4): Newell's vector area of a polygon in space: perpendicular to its plane,
 // pointing to the side from which the vertices turn counter-clockwise, its length the area.
 // Right for concave polygons, collinear neighbours, and polygons only nearly planar.
 glm::dvec3 newellNormal(const std::vector<glm::dvec3>& polygon);

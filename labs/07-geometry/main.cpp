@@ -30,7 +30,7 @@ namespace {
 
 // ---------------------------------------------------------------- what the study compares
 
-// The textbook quadratic formula (§7.7.2), kept here to be measured, not used: for a sphere of
+// The textbook quadratic formula (§7.8.2), kept here to be measured, not used: for a sphere of
 // radius r at distance D the discriminant b^2 - 4ac is the difference of two numbers near
 // 4 D^2 whose true value is near 4 r^2, so about 2 log10(D / r) of its digits cancel.
 template <typename T>

@@ -10,7 +10,7 @@
 
 namespace geometry {
 
-// The pentagram {5/2} (§7.9.2): five points evenly spaced on a circle, the first straight up,
+// The pentagram {5/2} (§7.10.2): five points evenly spaced on a circle, the first straight up,
 // joined to every second one. It turns counter-clockwise twice around its centre.
 inline Polygon pentagram(glm::dvec2 centre = {0.5, 0.5}, double radius = 0.45) {
     Polygon star;

@@ -43,12 +43,12 @@ Mat3 shearX(double k) {
     CG_TODO("Task 10.1: the shear (x + k y, y)");
 }
 
-// Task 10.2 (§10.4): move from.min to the origin, scale the sizes, move the origin to to.min.
+// Task 10.2 (§10.7): move from.min to the origin, scale the sizes, move the origin to to.min.
 Mat3 windowing(const Rect& from, const Rect& to) {
     CG_TODO("Task 10.2: rectangle from onto rectangle to");
 }
 
-// Task 10.3 (§10.5-10.6): a later step multiplies on the left.
+// Task 10.3 (§10.3.3-10.3.4): a later step multiplies on the left.
 Mat3 compose(const std::vector<Mat3>& steps) {
     CG_TODO("Task 10.3: steps[0] first, then steps[1], ...");
 }
@@ -57,7 +57,7 @@ Mat3 inverseAffine(const Mat3& m) {
     CG_TODO("Task 10.3: invert the linear part, then the translation");
 }
 
-// Task 10.4 (§10.3.1, §10.12): the closed form. With a, b / c, d the rows of m, write
+// Task 10.4 (§10.3.7-10.3.9): the closed form. With a, b / c, d the rows of m, write
 // m = [E+F, G-H; G+H, E-F]: a rotation-like part (E, H) plus a reflection-like part (F, G).
 // Then m = R(phi) diag(Q+R, Q-R) R(theta) with Q = |(E, H)|, R = |(F, G)|. The second value
 // is negative for a reflection (det < 0): flip U's second column and keep s2 = |det| / s1,
@@ -70,7 +70,7 @@ Mat2 pseudoinverse(const Mat2& m, double relTol) {
     CG_TODO("Task 10.4: V diag(1/s) U^T, tiny s counted as 0");
 }
 
-// Task 10.5 (§10.8-10.9): the frame's axes and origin are the columns.
+// Task 10.5 (§10.10): the frame's axes and origin are the columns.
 Mat3 frameToParent(const Frame& f) {
     CG_TODO("Task 10.5: the frame's matrix");
 }
@@ -79,7 +79,7 @@ Mat3 parentToFrame(const Frame& f) {
     CG_TODO("Task 10.5: the frame's inverse");
 }
 
-// Task 10.6 (§10.10-10.11): tangents go by A, so normals go by (A^-1)^T: n.t stays 0.
+// Task 10.6 (§10.12): tangents go by A, so normals go by (A^-1)^T: n.t stays 0.
 Vec2 transformNormal(const Mat3& m, Vec2 n) {
     CG_TODO("Task 10.6: the normal by the inverse transpose");
 }

@@ -47,13 +47,13 @@ struct Rect {
     Vec2 min, max;
 };
 
-// Task 10.2 (§10.4): the windowing transform, the affine map taking rectangle `from` to
+// Task 10.2 (§10.7): the windowing transform, the affine map taking rectangle `from` to
 // rectangle `to`: from.min to to.min and from.max to to.max (a scale per axis and a
 // translation). A `to` with max < min on an axis mirrors that axis. Throws cg::InputError
 // when `from` has zero width or height, or a coordinate is not finite.
 Mat3 windowing(const Rect& from, const Rect& to);
 
-// Task 10.3 (§10.5-10.6): composition and inversion. compose(steps) is the one matrix that
+// Task 10.3 (§10.3.3-10.3.4): composition and inversion. compose(steps) is the one matrix that
 // applies steps[0] first, then steps[1], and so on (the identity for no steps).
 // inverseAffine(m) inverts an affine map without a general 3x3 inverse: the inverse of the
 // linear part A, and the translation -A^-1 t. Throws cg::InputError when A is singular
@@ -61,7 +61,7 @@ Mat3 windowing(const Rect& from, const Rect& to);
 Mat3 compose(const std::vector<Mat3>& steps);
 Mat3 inverseAffine(const Mat3& m);
 
-// Task 10.4 (§10.3.1, §10.12): the singular value decomposition m = U diag(s1, s2) V^T of a
+// Task 10.4 (§10.3.7-10.3.9): the singular value decomposition m = U diag(s1, s2) V^T of a
 // 2x2 matrix, with U and V orthogonal and s1 >= s2 >= 0. Written by hand (the closed form
 // for 2x2, or Jacobi rotations); glm has none.
 struct Svd2 {
@@ -74,7 +74,7 @@ Svd2 svd(const Mat2& m);
 // zero (its reciprocal is replaced by 0). Always finite; the zero matrix gives the zero matrix.
 Mat2 pseudoinverse(const Mat2& m, double relTol = 1e-10);
 
-// Task 10.5 (§10.8-10.9): a coordinate frame: an origin and two axis vectors (independent,
+// Task 10.5 (§10.10): a coordinate frame: an origin and two axis vectors (independent,
 // not necessarily unit or perpendicular), all given in the coordinates of the parent.
 struct Frame {
     Vec2 origin{0, 0};
@@ -86,7 +86,7 @@ struct Frame {
 Mat3 frameToParent(const Frame& f);
 Mat3 parentToFrame(const Frame& f);
 
-// Task 10.6 (§10.10-10.11): a normal (a covector) at a point of a shape, carried by the map
+// Task 10.6 (§10.12): a normal (a covector) at a point of a shape, carried by the map
 // `m`: by the inverse transpose of m's linear part, then normalized, so that it stays
 // perpendicular to the transformed shape. Throws cg::InputError when m's linear part is
 // singular or n is zero.

@@ -20,7 +20,7 @@ Ray<double> eyeRay(const cg::Camera& camera, int width, int height, double x, do
     CG_TODO("Task 15.1: the eye ray through image point (x, y)");
 }
 
-// Task 15.2: watertight ray-triangle intersection (§15.4.3; Woop, Benthin and Wald 2013).
+// Task 15.2: ray-triangle (§15.4.3) made watertight, beyond the book: Woop, Benthin, Wald 2013.
 // Shear and translate so the ray runs from the origin along +z; the triangle's 2D edge
 // functions at the origin then decide the hit, evaluated the same way for a shared edge from
 // either triangle, so no ray slips between two triangles.
@@ -57,7 +57,7 @@ glm::dvec3 shadowRayOrigin(const glm::dvec3& point, const glm::dvec3& normal) {
     CG_TODO("Task 15.4: a shadow-ray origin offset off the surface");
 }
 
-// Task 15.5: edge functions on the fixed-point grid (§15.6.2): exact integer arithmetic, so
+// Task 15.5: edge functions on a fixed-point grid (Pineda 1988; not in the book): exact, so
 // two triangles sharing an edge compute exactly opposite values along it.
 int64_t edgeFunction(FixedPoint a, FixedPoint b, FixedPoint p) {
     CG_TODO("Task 15.5: the edge function of a -> b at p");

@@ -29,13 +29,13 @@ void drawMesh(const GpuMesh& mesh) {
     CG_TODO("Task 16.1: draw the mesh's indexed triangles");
 }
 
-// Task 16.2: the normal matrix, (M^-1)^T of the model matrix's linear part (§16.4; Chapter 10
+// Task 16.2: the normal matrix, (M^-1)^T of the model matrix's linear part (§16.3; Chapter 10
 // derives it): a plane's normal n is a covector, and n^T M^-1 keeps n^T (M t) = 0.
 glm::mat3 normalMatrix(const glm::mat4& model) {
     CG_TODO("Task 16.2: the normal matrix of a model matrix");
 }
 
-// Task 16.3: near and far planes that hug the bounding sphere (§16.4). Along the view
+// Task 16.3: near and far planes that hug the bounding sphere (§16.2.5). Along the view
 // direction the sphere spans d - r to d + r; the near plane never comes closer than
 // zFar / kMaxFarOverNear, so the depth buffer keeps its precision (and so that an eye inside
 // the sphere still gets a positive near distance).
@@ -43,7 +43,7 @@ DepthRange depthRange(const cg::Camera& camera, const glm::dvec3& centre, double
     CG_TODO("Task 16.3: near and far planes around the bounding sphere");
 }
 
-// Task 16.3: the camera as two uniforms (§16.4): view carries world to camera space, projection
+// Task 16.3: the camera as two uniforms (§16.2.5): view carries world to camera space, projection
 // camera to clip space. GLSL wants floats, column by column, as GLM stores them.
 void setCameraUniforms(const cg::gl::Program& program, const cg::Camera& camera, double aspect) {
     CG_TODO("Task 16.3: set the view and projection uniforms");
@@ -80,7 +80,7 @@ void drawLamp(const LampPose& pose, MatrixStack& stack, const PartDrawer& draw) 
     CG_TODO("Task 16.4: the lamp's parts through the matrix stack");
 }
 
-// Task 16.5: the id under a pixel (§16.4). Read one texel of colour attachment 1 as an
+// Task 16.5: the id under a pixel (§16.2.10). Read one texel of colour attachment 1 as an
 // unsigned integer; GL counts rows from the bottom, the kit's pictures from the top.
 uint32_t pick(const cg::gl::RenderTarget& target, int x, int y) {
     CG_TODO("Task 16.5: the id under pixel (x, y)");

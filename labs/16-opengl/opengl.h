@@ -45,7 +45,7 @@ GpuMesh uploadMesh(const MeshData& mesh); // needs a current GL context
 void drawMesh(const GpuMesh& mesh);       // all its triangles, with the program in use
 void deleteMesh(GpuMesh& mesh);           // given (renderer.cpp): frees what uploadMesh made
 
-// ---- Task 16.2: shaders (§16.4; shade.vert, shade.frag) --------------------------------------
+// ---- Task 16.2: shaders (§16.3; shade.vert, shade.frag) --------------------------------------
 
 // The matrix that carries object-space normals to world space for a model matrix (its upper
 // 3 x 3 part's inverse transpose): normals stay perpendicular to surfaces under any scale.
@@ -59,7 +59,7 @@ glm::mat3 normalMatrix(const glm::mat4& model);
 //   uint partId;                   the id written to fragment output 1 (Task 16.5)
 // Shading: colour = albedo * (ambient + lightColour * max(0, dot(n, lightDirection))).
 
-// ---- Task 16.3: the camera as uniforms (§16.4) -----------------------------------------------
+// ---- Task 16.3: the camera as uniforms (§16.2.5) -----------------------------------------------
 
 // Near and far planes for a scene inside a bounding sphere.
 struct DepthRange {
@@ -123,7 +123,7 @@ constexpr double kShadeRadius = 0.22, kShadeLength = 0.35;
 using PartDrawer = std::function<void(uint32_t part, const glm::mat4& model)>;
 void drawLamp(const LampPose& pose, MatrixStack& stack, const PartDrawer& draw);
 
-// ---- Task 16.5: picking through an id buffer (§16.4) -----------------------------------------
+// ---- Task 16.5: picking through an id buffer (§16.2.10) ---------------------------------------
 
 // The id at pixel (x, y) of the target's id buffer, row 0 at the top (as in the kit's images).
 // std::out_of_range for a pixel outside the target.

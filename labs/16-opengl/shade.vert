@@ -1,5 +1,5 @@
 #version 330 core
-// Task 16.2: the vertex shader (§16.4). Carries each vertex from object space to clip space
+// Task 16.2: the vertex shader (§16.3). Carries each vertex from object space to clip space
 // (projection * view * model) and its normal to world space by the normal matrix; the world
 // normal goes on to the fragment shader, interpolated across each triangle.
 layout(location = 0) in vec3 position; // object space (attribute 0, Task 16.1)

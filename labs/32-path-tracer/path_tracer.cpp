@@ -13,7 +13,7 @@ namespace lab32 {
 
 constexpr double kPi = std::numbers::pi;
 
-// Task 32.1: hemisphere sampling (§30.5.2). Uniform: cos(theta) uniform in [0, 1], so the
+// Task 32.1: hemisphere sampling (§30.3.6-30.3.8). Uniform: cos(theta) uniform in [0, 1], so the
 // density is 1 / (2 pi) everywhere. Cosine-weighted (Malley's method): a uniform point on the
 // unit disk, lifted to the hemisphere; the density is cos(theta) / pi.
 DirectionSample sampleUniformHemisphere(const glm::dvec3& normal, double u1, double u2) {
@@ -28,7 +28,7 @@ double hemispherePdf(Sampler sampler, const glm::dvec3& normal, const glm::dvec3
     CG_TODO("Task 32.1: the density of a sampler at a direction");
 }
 
-// Task 32.2: the BSDF (§32.2). Zero when either direction is below the surface.
+// Task 32.2: the BSDF (§32.3). Zero when either direction is below the surface.
 glm::vec3 bsdf(const cg::Material& material, const glm::dvec3& normal, const glm::dvec3& wi,
                const glm::dvec3& wo) {
     CG_TODO("Task 32.2: Lambertian plus normalized Blinn-Phong");

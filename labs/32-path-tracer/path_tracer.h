@@ -17,13 +17,13 @@ struct DirectionSample {
     double pdf;           // per steradian (solid angle)
 };
 
-// Task 32.1: hemisphere sampling (§30.5.2, §32.4). u1, u2 are uniform in [0, 1).
+// Task 32.1: hemisphere sampling (§30.3.6, §30.3.8). u1, u2 are uniform in [0, 1).
 DirectionSample sampleUniformHemisphere(const glm::dvec3& normal, double u1, double u2);
 DirectionSample sampleCosineHemisphere(const glm::dvec3& normal, double u1, double u2);
 // The density of `sampler` at a direction (0 below the surface).
 double hemispherePdf(Sampler sampler, const glm::dvec3& normal, const glm::dvec3& direction);
 
-// Task 32.2: the BSDF f(wi, wo) of a scene material (§32.2; the same model as lab 15):
+// Task 32.2: the BSDF f(wi, wo) of a scene material (§32.3; the same model as lab 15):
 // Lambertian rho_d / pi plus normalized Blinn-Phong rho_s (s + 8) / (8 pi) cos^s(theta_h).
 // wi (towards the light) and wo (towards the viewer) are unit and point away from the surface.
 glm::vec3 bsdf(const cg::Material& material, const glm::dvec3& normal, const glm::dvec3& wi,
@@ -45,7 +45,7 @@ LightSample sampleLight(const Lights& lights, double u1, double u2, double u3);
 double lightPdfSolidAngle(double pdfArea, double distance, double cosThetaLight);
 
 // Task 32.4: the power heuristic (beta = 2) weight of a sample drawn from the strategy with
-// density pdfA when another strategy could have drawn it with density pdfB (§32.5.4; Veach).
+// density pdfA when another strategy could have drawn it with density pdfB (§31.18.4; Veach).
 double powerHeuristic(double pdfA, double pdfB);
 
 // Task 32.5: where a ray leaving a surface starts (§32.5.1). The hit point Embree reports

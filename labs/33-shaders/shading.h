@@ -14,7 +14,7 @@
 
 namespace lab33 {
 
-// Task 33.1 (§33.4; §10.10-10.11 on normals as covectors). The matrix that takes a
+// Task 33.1 (§33.4; §10.12 on normals as covectors). The matrix that takes a
 // model-space normal to eye space, for a model-view matrix that may scale unevenly: normals
 // must stay perpendicular to the surface's tangents after the transformation.
 glm::mat3 normalMatrix(const glm::mat4& modelView);

@@ -32,7 +32,7 @@ HandAngles handAngles(double hours, double minutes) {
     return a;
 }
 
-// Task 02.2 (§2.5): p' = M p, so the transform applied first stands on the right.
+// Task 02.2 (§2.4.5): p' = M p, so the transform applied first stands on the right.
 Mat3 scaleThenTranslate(Vec2 s, Vec2 t) {
     return translation(t) * scaling(s);
 }
@@ -60,13 +60,13 @@ std::vector<WorldShape> flatten(const Node& root) {
     return out;
 }
 
-// Task 02.4 (§2.3): scale by mmPerUnit, then flip y so that design y = 0 (the top of the page)
+// Task 02.4 (§2.4.4-2.4.5): scale by mmPerUnit, then flip y, so design y = 0 (the top of the page)
 // lands on paper y = paperHeightMm.
 Mat3 designToPaper(double mmPerUnit, double paperHeightMm) {
     return translation({0, paperHeightMm}) * scaling({mmPerUnit, -mmPerUnit});
 }
 
-// Task 02.5 (§2.5): size the template first (width across, length along), then turn it; the
+// Task 02.5 (§2.4.6): size the template first (width across, length along), then turn it; the
 // other order would stretch an already-turned hand along the page's axes.
 Mat3 handTransform(double clockwiseDegrees, double width, double length) {
     return rotation(clockwiseDegrees) * scaling({width, length});

@@ -32,7 +32,7 @@ glm::vec2 viewSquareToUnit(glm::vec2 q, const ViewSquare& view) {
                      (q.y - view.min.y) / size.y); // y keeps its direction
 }
 
-// Task 03.3 (§3.5): projecting both ends of an edge and joining them is only right when the
+// Task 03.3 (§3.3.1): projecting both ends of an edge and joining them is only right when the
 // whole edge is in front of the eye. Keep the part with z >= nearZ; false if none is left.
 bool clipToNearPlane(glm::vec3& a, glm::vec3& b, float nearZ) {
     const bool aIn = a.z >= nearZ, bIn = b.z >= nearZ;
@@ -60,7 +60,7 @@ void drawEdgeTable(const Model& model, const ViewSquare& view, cg::Canvas& canva
     }
 }
 
-// Task 03.4 (§3.4): the file is a sequence of tagged sections, '#' starting a comment:
+// Task 03.4 (§3.5): the file is a sequence of tagged sections, '#' starting a comment:
 //   nVerts: N      then vertTable: and N lines "x y z"
 //   nEdges: M      then edgeTable: and M lines "i j"   (0-based vertex indices)
 // On any problem throw cg::InputError(fileName, lineNumber, "what is wrong").
@@ -143,7 +143,7 @@ Model parseModel(std::istream& in, const std::string& fileName) {
     return model;
 }
 
-// Task 03.5 (§3.4): rotate every vertex by angle 2*pi*frame/frameCount about the vertical axis
+// Task 03.5 (§3.5): rotate every vertex by angle 2*pi*frame/frameCount about the vertical axis
 // through the centre of the model's bounding box; the edges stay as they are.
 Model turntableFrame(const Model& model, int frame, int frameCount) {
     if (frameCount < 1) throw std::invalid_argument("turntableFrame: frameCount must be >= 1");

@@ -1,4 +1,4 @@
-// Lab 04-corner-cutting: your file. Book chapter 4, "A 2D Test Bed" (§4.2-4.6).
+// Lab 04-corner-cutting: your file. Book chapter 4, "A 2D Graphics Test Bed" (§4.2-4.6).
 //
 // Tasks, in order (handouts/04-corner-cutting.md has the details and the pictures):
 //   04.1 cutCornersClosed   one corner-cutting step on a closed polygon

@@ -54,7 +54,7 @@ Mat3 shearX(double k) {
     return m;
 }
 
-// Task 10.2 (§10.4): move from.min to the origin, scale the sizes, move the origin to to.min.
+// Task 10.2 (§10.7): move from.min to the origin, scale the sizes, move the origin to to.min.
 Mat3 windowing(const Rect& from, const Rect& to) {
     if (!(finite(from.min) && finite(from.max) && finite(to.min) && finite(to.max)))
         bad("windowing: a rectangle's corner is not finite");
@@ -63,7 +63,7 @@ Mat3 windowing(const Rect& from, const Rect& to) {
     return translation(to.min) * scaling((to.max - to.min) / size) * translation(-from.min);
 }
 
-// Task 10.3 (§10.5-10.6): a later step multiplies on the left.
+// Task 10.3 (§10.3.3-10.3.4): a later step multiplies on the left.
 Mat3 compose(const std::vector<Mat3>& steps) {
     Mat3 m(1.0);
     for (const Mat3& s : steps) m = s * m;
@@ -83,7 +83,7 @@ Mat3 inverseAffine(const Mat3& m) {
     return r;
 }
 
-// Task 10.4 (§10.3.1, §10.12): the closed form. With a, b / c, d the rows of m, write
+// Task 10.4 (§10.3.7-10.3.9): the closed form. With a, b / c, d the rows of m, write
 // m = [E+F, G-H; G+H, E-F]: a rotation-like part (E, H) plus a reflection-like part (F, G).
 // Then m = R(phi) diag(Q+R, Q-R) R(theta) with Q = |(E, H)|, R = |(F, G)|. The second value
 // is negative for a reflection (det < 0): flip U's second column and keep s2 = |det| / s1,
@@ -115,7 +115,7 @@ Mat2 pseudoinverse(const Mat2& m, double relTol) {
     return d.V * sigmaPlus * glm::transpose(d.U);
 }
 
-// Task 10.5 (§10.8-10.9): the frame's axes and origin are the columns.
+// Task 10.5 (§10.10): the frame's axes and origin are the columns.
 Mat3 frameToParent(const Frame& f) {
     Mat3 m(1.0);
     m[0] = glm::dvec3(f.xAxis, 0);
@@ -131,7 +131,7 @@ Mat3 parentToFrame(const Frame& f) {
     return inverseAffine(frameToParent(f));
 }
 
-// Task 10.6 (§10.10-10.11): tangents go by A, so normals go by (A^-1)^T: n.t stays 0.
+// Task 10.6 (§10.12): tangents go by A, so normals go by (A^-1)^T: n.t stays 0.
 Vec2 transformNormal(const Mat3& m, Vec2 n) {
     const Mat2 a = linearPart(m);
     const double det = glm::determinant(a);

@@ -24,7 +24,7 @@ Ray<double> eyeRay(const cg::Camera& camera, int width, int height, double x, do
     return {camera.position, glm::dvec3(toWorld * glm::dvec4(onWindow, 0.0))};
 }
 
-// Task 15.2: watertight ray-triangle intersection (§15.4.3; Woop, Benthin and Wald 2013).
+// Task 15.2: ray-triangle (§15.4.3) made watertight, beyond the book: Woop, Benthin, Wald 2013.
 // Shear and translate so the ray runs from the origin along +z; the triangle's 2D edge
 // functions at the origin then decide the hit, evaluated the same way for a shared edge from
 // either triangle, so no ray slips between two triangles.
@@ -108,7 +108,7 @@ glm::dvec3 shadowRayOrigin(const glm::dvec3& point, const glm::dvec3& normal) {
     return point + normal * (1e-9 * scale);
 }
 
-// Task 15.5: edge functions on the fixed-point grid (§15.6.2): exact integer arithmetic, so
+// Task 15.5: edge functions on a fixed-point grid (Pineda 1988; not in the book): exact, so
 // two triangles sharing an edge compute exactly opposite values along it.
 int64_t edgeFunction(FixedPoint a, FixedPoint b, FixedPoint p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);

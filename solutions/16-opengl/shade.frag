@@ -1,5 +1,5 @@
 #version 330 core
-// Task 16.2: the fragment shader (§16.4). Lambertian reflection of one directional light:
+// Task 16.2: the fragment shader (§16.3). Lambertian reflection of one directional light:
 // colour = albedo * (ambient + lightColour * max(0, n . l)), with n the interpolated normal made
 // unit length again. Task 16.5: the part's id goes to output 1, the id buffer.
 in vec3 worldNormal;

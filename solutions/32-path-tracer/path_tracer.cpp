@@ -13,7 +13,7 @@ namespace lab32 {
 
 constexpr double kPi = std::numbers::pi;
 
-// Task 32.1: hemisphere sampling (§30.5.2). Uniform: cos(theta) uniform in [0, 1], so the
+// Task 32.1: hemisphere sampling (§30.3.6-30.3.8). Uniform: cos(theta) uniform in [0, 1], so the
 // density is 1 / (2 pi) everywhere. Cosine-weighted (Malley's method): a uniform point on the
 // unit disk, lifted to the hemisphere; the density is cos(theta) / pi.
 DirectionSample sampleUniformHemisphere(const glm::dvec3& normal, double u1, double u2) {
@@ -34,7 +34,7 @@ double hemispherePdf(Sampler sampler, const glm::dvec3& normal, const glm::dvec3
     return sampler == Sampler::Uniform ? 1.0 / (2.0 * kPi) : c / kPi;
 }
 
-// Task 32.2: the BSDF (§32.2). Zero when either direction is below the surface.
+// Task 32.2: the BSDF (§32.3). Zero when either direction is below the surface.
 glm::vec3 bsdf(const cg::Material& material, const glm::dvec3& normal, const glm::dvec3& wi,
                const glm::dvec3& wo) {
     if (glm::dot(normal, wi) <= 0.0 || glm::dot(normal, wo) <= 0.0)
@@ -141,7 +141,7 @@ glm::vec3 pathRadiance(const Tracer& tracer, Ray ray, cg::Rng& rng, const Strate
             break;
         beta *= glm::dvec3(bsdf(m, s->normal, ds.direction, wo)) * (cosTheta / ds.pdf);
         bouncePdf = ds.pdf;
-        // Russian roulette (§32.5.3): continue with probability q, and divide by it. q is the
+        // Russian roulette (§32.5.2): continue with probability q, and divide by it. q is the
         // throughput itself (at most 1), so a survivor's throughput is about 1 and no path
         // carries a huge weight; capping q lower (at 0.95, say) makes the variance infinite
         // where the albedo is higher than the cap.

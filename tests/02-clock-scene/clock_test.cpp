@@ -69,7 +69,7 @@ TEST(Unit, Task2_ScaleThenTranslate) {
         << "scale then translate took (1, 1) to (" << p.x << ", " << p.y
         << "), expected "
            "(7, 10). p' = M p: the transform applied first stands on the right, M = T S; the "
-           "wrong order scales the translation too (§2.5)";
+           "wrong order scales the translation too (§2.4.5)";
     Mat3 expected(1.0); // columns: (2, 0, 0), (0, 3, 0), (5, 7, 1)
     expected[0][0] = 2;
     expected[1][1] = 3;
@@ -84,7 +84,7 @@ TEST(Unit, Task2_TranslateThenScale) {
     EXPECT_NEAR(glm::distance(p, Vec2(12, 24)), 0.0, 1e-12)
         << "translate then scale took (1, 1) to (" << p.x << ", " << p.y
         << "), expected "
-           "(12, 24): M = S T, so the scale applies to the translation as well (§2.5)";
+           "(12, 24): M = S T, so the scale applies to the translation as well (§2.4.5)";
     const Vec2 origin = applyToPoint(translateThenScale({2, 3}, {5, 7}), {0, 0});
     EXPECT_NEAR(glm::distance(origin, Vec2(10, 21)), 0.0, 1e-12) << "the origin goes to S t";
 }
@@ -130,7 +130,7 @@ TEST(Unit, Task3_ComposesParentThenChild) {
         << "the child's corner (1, 0) landed at (" << p.x << ", " << p.y
         << "), expected "
            "(12, 0): toWorld = parent's toWorld * the child's own transform (the child's acts "
-           "first); (22, 0) means the composition is in the wrong order (§2.5)";
+           "first); (22, 0) means the composition is in the wrong order (§2.4.5-2.4.6)";
     Mat3 expected = scaling({2, 2});
     expected[2] = glm::dvec3(10, 0, 1);
     EXPECT_LE(maxDifference(shapes[0].toWorld, expected), 1e-12) << "toWorld of the child";
@@ -192,9 +192,9 @@ TEST(Unit, Task4_FlipsY) {
     EXPECT_NEAR(glm::distance(top, Vec2(0, 60)), 0.0, 1e-12)
         << "the design origin (top left) should land at the paper's top left (0, 60); it "
            "landed at ("
-        << top.x << ", " << top.y << "): flip y, y_paper = H - k y (§2.3)";
+        << top.x << ", " << top.y << "): flip y, y_paper = H - k y (§2.4.4-2.4.5)";
     EXPECT_NEAR(glm::distance(lower, Vec2(0, 55)), 0.0, 1e-12)
-        << "10 units down the page is 5 mm lower on the paper: flip y (§2.3)";
+        << "10 units down the page is 5 mm lower on the paper: flip y (§2.4.4-2.4.5)";
 }
 
 // One design unit is mmPerUnit millimetres, in x and in y.
@@ -223,7 +223,7 @@ TEST(Unit, Task5_HandAtThree) {
     EXPECT_NEAR(glm::distance(tip, Vec2(0.8, 0)), 0.0, 1e-12)
         << "at 90 degrees the tip should be at (0.8, 0); it is at (" << tip.x << ", " << tip.y
         << "). Scale the template first, then rotate: R S; S R stretches the turned hand "
-           "along the page's axes (§2.5)";
+           "along the page's axes (§2.4.6)";
     EXPECT_NEAR(glm::distance(applyToPoint(m, {0.5, 0}), Vec2(0, 0.05)), 0.0, 1e-12);
 }
 
@@ -295,5 +295,5 @@ TEST(Images, Task2_OrdersPicture) {
     cg::testing::expectMatchesReference(
         "orders", canvas.render(2.0f),
         "blue and red swapped or on top of each other: the two orders of Task 02.2 are "
-        "mixed up (the transform applied first stands on the right, §2.5)");
+        "mixed up (the transform applied first stands on the right, §2.4.5)");
 }

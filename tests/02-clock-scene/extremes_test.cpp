@@ -62,7 +62,7 @@ TEST(Extremes, Task3_DeepChainComposesEveryLevel) {
         expected += Vec2(std::cos(a), std::sin(a));
     }
     EXPECT_NEAR(glm::distance(shapes[0].points[0], expected), 0.0, 1e-9)
-        << "every level's transform composes into the leaf's (§2.5)";
+        << "every level's transform composes into the leaf's (§2.4.5-2.4.6)";
 }
 
 // Guards against clipping done by the traversal (or not at all): a clock centred on the page's

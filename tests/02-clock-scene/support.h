@@ -46,6 +46,6 @@ constexpr const char* kClockHint =
     "the minutes (Task 02.1); an upside-down clock (12:00 dot at the bottom) did not flip y "
     "(Task 02.4); thin or fat hands at 3:00 and 9:00 were turned before they were scaled "
     "(Task 02.5); shapes in the wrong place mean the traversal composes in the wrong order "
-    "(Task 02.3, §2.5).";
+    "(Task 02.3, §2.4.5-2.4.6).";
 
 } // namespace clocktest

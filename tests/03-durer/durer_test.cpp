@@ -193,7 +193,7 @@ TEST(Unit, Task5_QuarterTurnTakesXToMinusZ) {
     Model m{{{1, 0, 5}, {-1, 0, 5}, {0, 1, 5}}, {{0, 1}, {1, 2}}};
     const Model q = durer::turntableFrame(m, 1, 4);
     const char* why = "turn about the vertical line through the bounding-box centre, "
-                      "right-handed about +y (§3.4)";
+                      "right-handed about +y (§3.5)";
     EXPECT_NEAR(glm::distance(q.vertices[0], glm::vec3(0, 0, 4)), 0.0f, 1e-6f) << why;
     EXPECT_NEAR(glm::distance(q.vertices[1], glm::vec3(0, 0, 6)), 0.0f, 1e-6f) << why;
     EXPECT_NEAR(glm::distance(q.vertices[2], glm::vec3(0, 1, 5)), 0.0f, 1e-6f) << why;
@@ -232,12 +232,12 @@ TEST(Images, Task2_CubeThroughAnotherViewSquare) {
 }
 
 // The line-to-line counterexample as a picture: the rod must run from its far end off the
-// bottom right of the page, never across the cube (§3.5, Inline Exercise 3.4).
+// bottom right of the page, never across the cube (§3.3.1, Inline Exercise 3.4).
 TEST(Images, Task3_RodPassingBesideTheEye) {
     cg::testing::expectMatchesReference(
         "rod", wireframe(models::rod()),
         "A line crossing the picture to the upper left means the rod's end behind the eye was "
-        "projected and joined: clip at z = nearZ first (§3.5, Inline Exercise 3.4).");
+        "projected and joined: clip at z = nearZ first (§3.3.1, Inline Exercise 3.4).");
 }
 
 TEST(Images, Task5_TurntableFrame) {

@@ -30,24 +30,24 @@ bool finite(glm::vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
 // ---------------------------------------------------------------- near and far
 
-// Guards against: the line-to-line counterexample (§3.5, Inline Exercise 3.4). An edge from
+// Guards against: the line-to-line counterexample (§3.3.1, Inline Exercise 3.4). An edge from
 // (0.5, 0, 2), in front of the eye, to (0.5, 0, -2), behind it, projects its ends to x = 0.25
 // and x = -0.25: joining them would draw a segment across the middle of the picture, although
 // every visible point of the edge is seen at x >= 0.25 (u <= 0.375, 37.5 mm on 100 mm paper).
 TEST(Extremes, Task3_EdgeThroughTheEyePlaneIsClippedNotJoined) {
     const cg::Canvas c = draw(Model{{{0.5f, 0, 2}, {0.5f, 0, -2}}, {{0, 1}}});
     ASSERT_EQ(c.segments().size(), 1u)
-        << "the part of the edge in front of the eye should still be drawn (§3.5)";
+        << "the part of the edge in front of the eye should still be drawn (§3.3.1)";
     for (glm::vec2 p : {c.segments()[0].a, c.segments()[0].b})
         EXPECT_LE(p.x, 37.5f + 1e-3f)
             << "an endpoint behind the eye was projected and joined: clip the edge at z = nearZ "
-               "before projecting (§3.5, Inline Exercise 3.4)";
+               "before projecting (§3.3.1, Inline Exercise 3.4)";
 }
 
 // Guards against: drawing edges that are wholly behind the eye (they project "upside down").
 TEST(Extremes, Task3_EdgeWhollyBehindTheEyeIsNotDrawn) {
     EXPECT_TRUE(draw(Model{{{0.5f, 0.5f, -1}, {-0.5f, 0.2f, -3}}, {{0, 1}}}).segments().empty())
-        << "an edge with z < 0 at both ends is behind the eye: nothing of it is seen (§3.5)";
+        << "an edge with z < 0 at both ends is behind the eye: nothing of it is seen (§3.3.1)";
 }
 
 // Guards against: dividing by z = 0 (an eye-plane vertex gives inf or NaN coordinates).
@@ -120,7 +120,7 @@ void expectBad(const std::string& text, int line, const std::string& what) {
     try {
         durer::parseModel(in, "bad.txt");
         ADD_FAILURE() << "accepted a malformed model; expected an error at bad.txt:" << line
-                      << " about '" << what << "' (Task 03.4, §3.4)";
+                      << " about '" << what << "' (Task 03.4, §3.5)";
     } catch (const cg::InputError& e) {
         const std::string m = e.what();
         EXPECT_EQ(m.rfind("bad.txt:" + std::to_string(line) + ": ", 0), 0u)

@@ -31,7 +31,7 @@ TEST(Extremes, Task1_NearlyParallelLinesStillMeet) {
         ASSERT_EQ(r.relation, LineRelation::Meet)
             << "lines at an angle of " << -c.e.y / c.e.x << " were not found to meet (they do, "
             << double(x) << " away): an absolute tolerance on cross(d, e) calls them parallel; "
-            << "compare |cross(d, e)| with kParallelSine * |d| * |e| instead (§7.6)";
+            << "compare |cross(d, e)| with kParallelSine * |d| * |e| instead (§7.7)";
         EXPECT_NEAR(r.point.x / double(x), 1.0, 1e-14) << "the meeting point far away";
         EXPECT_NEAR(r.point.y, 0.0, 1e-14 * double(x));
         EXPECT_NEAR(r.t / double(t), 1.0, 1e-14);
@@ -42,7 +42,7 @@ TEST(Extremes, Task1_NearlyParallelLinesStillMeet) {
 TEST(Extremes, Task1_ImplicitNearlyParallelLinesStillMeet) {
     const auto p = intersectLines(ImplicitLine2{{0, 1}, 0}, ImplicitLine2{{1e-12, 1}, 1});
     ASSERT_TRUE(p.has_value()) << "normals at an angle of 1e-12 are not parallel: use the "
-                                  "relative test with kParallelSine, not an absolute one (§7.6)";
+                                  "relative test with kParallelSine, not an absolute one (§7.7)";
     EXPECT_NEAR(p->x / (1.0L / 1e-12L), 1.0, 1e-14);
     EXPECT_NEAR(p->y, 0.0, 1e-3);
 }
@@ -55,7 +55,7 @@ TEST(Extremes, Task1_ParallelAfterRoundingIsParallel) {
     const glm::dvec2 d(0.1, 0.7), e(0.3, 2.1);
     ASSERT_NE(d.x * e.y - d.y * e.x, 0.0) << "test set-up: this pair should round unequally";
     const char* why = "|cross(d, e)| is below its own rounding error here: test it against "
-                      "kParallelSine * |d| * |e|, not against exactly 0 (§7.6)";
+                      "kParallelSine * |d| * |e|, not against exactly 0 (§7.7)";
     EXPECT_EQ(intersectLines(Line2{{0, 0}, d}, Line2{{1, 0}, e}).relation, LineRelation::Parallel)
         << why;
     EXPECT_EQ(intersectLines(Line2{{0, 0}, d}, Line2{{0.2, 1.4}, e}).relation,
@@ -74,7 +74,7 @@ TEST(Extremes, Task2_ParallelRayIsNoHitNotInfinity) {
         EXPECT_FALSE(t.has_value())
             << "from z = " << z << " parallel to the plane z = 2 gave t = " << (t ? *t : 0.0)
             << ": check dot(n, d) == 0 before dividing "
-            << "(§7.7.1)";
+            << "(§7.8.1)";
     }
 }
 
@@ -93,7 +93,7 @@ TEST(Extremes, Task2_GrazingRayMeetsThePlaneFarAway) {
     for (double rise : {1e-12, 1e-300}) {
         const auto t = intersectRayPlane(Ray{{0, 0, 0}, {1, 0, rise}}, plane);
         ASSERT_TRUE(t.has_value()) << "a ray rising " << rise << " per unit does meet the plane: "
-                                   << "only dot(n, d) == 0 is parallel (§7.7.1)";
+                                   << "only dot(n, d) == 0 is parallel (§7.8.1)";
         EXPECT_NEAR(*t * rise, 1.0, 1e-15);
     }
     const auto far = intersectRayPlane(Ray{{0, 0, 0}, {1, 0, 1e-310}}, plane);
@@ -143,7 +143,7 @@ template <typename T> std::string checkFarSphere(double radius, double distance)
                   "reference (limit %g ulps). This is catastrophic cancellation in b^2 - 4ac: both "
                   "are about D^2 and their difference about r^2. Compute the discriminant from "
                   "the offset f between the centre and the line's nearest point, r^2 - |f|^2, "
-                  "and the roots as q = -(b + sign(b) sqrt(disc)), c / q and q / a (§7.7.2; "
+                  "and the roots as q = -(b + sign(b) sqrt(disc)), c / q and q / a (§7.8.2; "
                   "handout, Task 07.3)",
                   radius, distance, sizeof(T) == 4 ? "float" : "double", missed, kept, worstUlps,
                   worstRadii, kUlps);
@@ -193,7 +193,7 @@ TEST(Extremes, Task3_RaysBesideAFarSphereMiss) {
     ::testing::Test::RecordProperty("false_hits", falseHits);
     EXPECT_EQ(falseHits, 0) << falseHits << " of " << kept << " rays that pass at least 1.5 radii "
                             << "from the centre were called hits: the discriminant b^2 - 4ac "
-                            << "lost its digits to cancellation; use r^2 - |f|^2 (§7.7.2)";
+                            << "lost its digits to cancellation; use r^2 - |f|^2 (§7.8.2)";
 }
 
 // ---------------------------------------------------------------- Task 07.4: barycentric
@@ -211,7 +211,7 @@ TEST(Extremes, Task4_DegenerateTrianglesHaveNoCoordinates) {
         const auto abg = barycentric({0.5, 0.5}, t[0], t[1], t[2]);
         EXPECT_FALSE(abg.has_value())
             << "a triangle with no area has no barycentric coordinates: return nullopt when "
-               "twice its area is at most kDegenerateTriangle * (longest edge)^2 (§7.8.1); got ("
+               "twice its area is at most kDegenerateTriangle * (longest edge)^2 (§7.9.1); got ("
             << (abg ? abg->x : 0) << ", " << (abg ? abg->y : 0) << ", " << (abg ? abg->z : 0)
             << ") for vertices (" << t[0].x << ", " << t[0].y << "), (" << t[1].x << ", " << t[1].y
             << "), (" << t[2].x << ", " << t[2].y << ")";
@@ -251,7 +251,7 @@ TEST(Extremes, Task4_TriangleFarFromTheOriginKeepsItsDigits) {
     const auto abg = barycentric(a + glm::dvec2(1, 2), a, b, c);
     ASSERT_TRUE(abg.has_value());
     const char* why = "compute the areas from differences of points (b - a, p - a), not from "
-                      "products of coordinates near 1e8 (§7.8.1)";
+                      "products of coordinates near 1e8 (§7.9.1)";
     EXPECT_NEAR(abg->x, 0.25, 1e-12) << why;
     EXPECT_NEAR(abg->y, 0.25, 1e-12) << why;
     EXPECT_NEAR(abg->z, 0.5, 1e-12) << why;
@@ -277,7 +277,7 @@ TEST(Extremes, Task5_PointsOnEdgesFollowTheHalfOpenRule) {
                             {{2, 2}, true, "middle (check)"}};
     for (const Probe& pr : probes) {
         const char* why = "an edge counts when lower.y <= p.y < upper.y and p is strictly left "
-                          "of the edge from its lower end to its upper end (geometry.h, §7.9.1)";
+                          "of the edge from its lower end to its upper end (geometry.h, §7.10.1)";
         EXPECT_EQ(windingNumber(pr.p, ccw), pr.in ? 1 : 0)
             << "counter-clockwise, " << pr.where << ": " << why;
         EXPECT_EQ(windingNumber(pr.p, cw), pr.in ? -1 : 0)
@@ -295,7 +295,7 @@ TEST(Extremes, Task5_RaysThroughVerticesAndAlongEdges) {
     const Polygon ell{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
     const char* why = "each edge spans the half-open range lower.y <= p.y < upper.y, so a vertex "
                       "on the ray belongs to exactly one of its edges, and horizontal edges none "
-                      "(§7.9.1)";
+                      "(§7.10.1)";
     EXPECT_EQ(windingNumber({0, 0}, diamond), 1) << why;
     EXPECT_EQ(windingNumber({-3, 0}, diamond), 0) << why;
     EXPECT_EQ(windingNumber({3, 0}, diamond), 0) << why;
@@ -367,7 +367,7 @@ TEST(Extremes, Task6_AreaFarFromTheOriginKeepsItsDigits) {
     const Polygon square{{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}};
     const char* why = "far from the origin the shoelace formula's products cancel: sum the "
                       "triangles (q, P_i, P_i+1) with q a vertex of the polygon, not the origin "
-                      "(§7.9.3)";
+                      "(§7.10.3)";
     EXPECT_NEAR(signedArea(square), 1.0, 1e-9) << why;
     const glm::dvec2 r(-3e7 + 0.5, 5e7 + 0.25);
     EXPECT_NEAR(signedArea({r, r + glm::dvec2(0.5, 0), r + glm::dvec2(0, 0.25)}), 0.0625, 1e-9)
@@ -381,7 +381,7 @@ TEST(Extremes, Task6_AreaFarFromTheOriginKeepsItsDigits) {
 TEST(Extremes, Task7_CollinearFirstVerticesStillGiveTheNormal) {
     const glm::dvec3 n = newellNormal({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}});
     EXPECT_NEAR(glm::distance(n, glm::dvec3(0, 0, 4)), 0.0, 1e-15)
-        << "the first three vertices are collinear: use Newell's sums over all edges (§7.9.4)";
+        << "the first three vertices are collinear: use Newell's sums over all edges (§7.10.4)";
 }
 
 // Guards against: taking one corner's normal for a polygon that is not quite flat. The saddle
@@ -393,7 +393,7 @@ TEST(Extremes, Task7_NonPlanarPolygonGetsItsAverageNormal) {
     const glm::dvec3 n = newellNormal({{0, 0, h}, {1, 0, -h}, {1, 1, h}, {0, 1, -h}});
     EXPECT_NEAR(glm::distance(n, glm::dvec3(0, 0, 1)), 0.0, 1e-15)
         << "Newell's method averages over every edge; one corner's cross product does not "
-           "(§7.9.4)";
+           "(§7.10.4)";
 }
 
 // Guards against: NaN from normalizing nothing. No vertices, one, two, or all on one line have

@@ -56,7 +56,7 @@ TEST(Unit, Task1_ImplicitFormHoldsAlongTheLine) {
 // t = 1 along (-1, 1).
 TEST(Unit, Task1_ParametricLinesMeet) {
     const LineIntersection r = intersectLines(Line2{{0, 0}, {1, 1}}, Line2{{2, 0}, {-1, 1}});
-    ASSERT_EQ(r.relation, LineRelation::Meet) << "these lines cross at a right angle (§7.6)";
+    ASSERT_EQ(r.relation, LineRelation::Meet) << "these lines cross at a right angle (§7.7)";
     EXPECT_NEAR(r.s, 1.0, 1e-15);
     EXPECT_NEAR(r.t, 1.0, 1e-15);
     EXPECT_NEAR(r.point.x, 1.0, 1e-15);
@@ -69,7 +69,7 @@ TEST(Unit, Task1_ParametersAreInLengthsOfEachDirection) {
     const LineIntersection r = intersectLines(Line2{{0, 0}, {2, 2}}, Line2{{2, 0}, {0.5, -0.5}});
     ASSERT_EQ(r.relation, LineRelation::Meet);
     const char* why = "solve a.point + s a.direction == b.point + t b.direction exactly as "
-                      "given: do not normalize the directions (§7.6)";
+                      "given: do not normalize the directions (§7.7)";
     EXPECT_NEAR(r.s, 0.5, 1e-15) << why;
     EXPECT_NEAR(r.t, -2.0, 1e-15) << why;
     EXPECT_NEAR(glm::distance(r.point, glm::dvec2(1, 1)), 0.0, 1e-15);
@@ -91,13 +91,13 @@ TEST(Unit, Task1_VerticalLinesMeetToo) {
 TEST(Unit, Task1_ParallelLinesDoNotMeet) {
     const LineIntersection r = intersectLines(Line2{{0, 0}, {1, 2}}, Line2{{1, 0}, {-2, -4}});
     EXPECT_EQ(r.relation, LineRelation::Parallel)
-        << "d x e == 0: parallel; b.point is off line a, so not the same line (§7.6)";
+        << "d x e == 0: parallel; b.point is off line a, so not the same line (§7.7)";
 }
 
 // (3, 6) lies on the line through the origin along (1, 2): the same line, whatever the
 // directions' lengths and senses; so is a line compared with itself.
 TEST(Unit, Task1_TheSameLineTwiceIsCoincident) {
-    const char* why = "parallel directions and b.point on line a: Coincident (§7.6)";
+    const char* why = "parallel directions and b.point on line a: Coincident (§7.7)";
     EXPECT_EQ(intersectLines(Line2{{0, 0}, {1, 2}}, Line2{{3, 6}, {-0.5, -1}}).relation,
               LineRelation::Coincident)
         << why;
@@ -108,21 +108,21 @@ TEST(Unit, Task1_TheSameLineTwiceIsCoincident) {
 // x + y = 2 and x - y = 0 meet at (1, 1); 3x = 6 and 2y = -1 at (2, -1/2).
 TEST(Unit, Task1_ImplicitLinesMeet) {
     const auto p = intersectLines(ImplicitLine2{{1, 1}, 2}, ImplicitLine2{{1, -1}, 0});
-    ASSERT_TRUE(p.has_value()) << "these lines are perpendicular (§7.6)";
+    ASSERT_TRUE(p.has_value()) << "these lines are perpendicular (§7.7)";
     EXPECT_NEAR(glm::distance(*p, glm::dvec2(1, 1)), 0.0, 1e-15);
     const auto q = intersectLines(ImplicitLine2{{3, 0}, 6}, ImplicitLine2{{0, 2}, -1});
     ASSERT_TRUE(q.has_value());
     EXPECT_NEAR(glm::distance(*q, glm::dvec2(2, -0.5)), 0.0, 1e-15)
-        << "solve dot(na, X) == ca and dot(nb, X) == cb together, e.g. by Cramer's rule (§7.6)";
+        << "solve dot(na, X) == ca and dot(nb, X) == cb together, e.g. by Cramer's rule (§7.7)";
 }
 
 // x + 2y = 1 and -2x - 4y = 5 have parallel normals: no point; x + 2y = 1 written twice (the
 // second time doubled) is one line: still no single point.
 TEST(Unit, Task1_ImplicitParallelLinesDoNotMeet) {
     EXPECT_FALSE(intersectLines(ImplicitLine2{{1, 2}, 1}, ImplicitLine2{{-2, -4}, 5}))
-        << "parallel normals: the lines are parallel, return nullopt (§7.6)";
+        << "parallel normals: the lines are parallel, return nullopt (§7.7)";
     EXPECT_FALSE(intersectLines(ImplicitLine2{{1, 2}, 1}, ImplicitLine2{{2, 4}, 2}))
-        << "the same line twice has no single meeting point (§7.6)";
+        << "the same line twice has no single meeting point (§7.7)";
 }
 
 // The two forms describe the same lines, so they must find the same point.
@@ -136,7 +136,7 @@ TEST(Unit, Task1_BothFormsFindTheSamePoint) {
         ASSERT_EQ(r.relation, LineRelation::Meet);
         ASSERT_TRUE(p.has_value());
         EXPECT_NEAR(glm::distance(r.point, *p), 0.0, 1e-12 * std::max(1.0, glm::length(r.point)))
-            << "the parametric and the implicit form of the same two lines disagree (§7.6)";
+            << "the parametric and the implicit form of the same two lines disagree (§7.7)";
         // And the point is on both lines.
         EXPECT_NEAR(glm::distance(r.point, pair[1].point + r.t * pair[1].direction), 0.0, 1e-12);
     }
@@ -147,7 +147,7 @@ TEST(Unit, Task1_BothFormsFindTheSamePoint) {
 // Straight up the z axis to the plane z = 2 (given by the point (5, -3, 2)): t = 2.
 TEST(Unit, Task2_RayMeetsThePlaneAhead) {
     const auto t = intersectRayPlane(Ray{{0, 0, 0}, {0, 0, 1}}, Plane{{5, -3, 2}, {0, 0, 1}});
-    ASSERT_TRUE(t.has_value()) << "t dot(n, d) == dot(n, Q - P) (§7.7.1)";
+    ASSERT_TRUE(t.has_value()) << "t dot(n, d) == dot(n, Q - P) (§7.8.1)";
     EXPECT_DOUBLE_EQ(*t, 2.0);
 }
 
@@ -155,27 +155,27 @@ TEST(Unit, Task2_RayMeetsThePlaneAhead) {
 // unit, facing the other way): z = t = 3, at (4, 3, 3). Neither length nor side changes t.
 TEST(Unit, Task2_ObliqueRayAndAnyNormal) {
     const auto t = intersectRayPlane(Ray{{1, 0, 0}, {1, 1, 1}}, Plane{{0, 0, 3}, {0, 0, -2}});
-    ASSERT_TRUE(t.has_value()) << "the normal's length and direction must not matter (§7.7.1)";
+    ASSERT_TRUE(t.has_value()) << "the normal's length and direction must not matter (§7.8.1)";
     EXPECT_DOUBLE_EQ(*t, 3.0) << "t is in lengths of the ray's direction: do not normalize it";
 }
 
 // From z = 5 going up, the plane z = 2 is behind: t = -3 is not on the ray.
 TEST(Unit, Task2_PlaneBehindTheOriginIsNotHit) {
     EXPECT_FALSE(intersectRayPlane(Ray{{0, 0, 5}, {0, 0, 1}}, Plane{{0, 0, 2}, {0, 0, 1}}))
-        << "t < 0: the plane is behind the ray's origin, no hit (§7.7.1)";
+        << "t < 0: the plane is behind the ray's origin, no hit (§7.8.1)";
 }
 
 // A ray starting on the plane meets it at t = 0, its origin.
 TEST(Unit, Task2_OriginOnThePlaneHitsAtZero) {
     const auto t = intersectRayPlane(Ray{{1, 2, 2}, {0.5, 0, 1}}, Plane{{0, 0, 2}, {0, 0, 1}});
-    ASSERT_TRUE(t.has_value()) << "t = 0 is on the ray (t >= 0) (§7.7.1)";
+    ASSERT_TRUE(t.has_value()) << "t = 0 is on the ray (t >= 0) (§7.8.1)";
     EXPECT_EQ(*t, 0.0);
 }
 
 // Along x above the plane z = 2: it never comes down.
 TEST(Unit, Task2_ParallelRayMissesThePlane) {
     EXPECT_FALSE(intersectRayPlane(Ray{{0, 0, 3}, {1, 0, 0}}, Plane{{0, 0, 2}, {0, 0, 1}}))
-        << "dot(n, d) == 0: the ray is parallel to the plane; test that before dividing (§7.7.1)";
+        << "dot(n, d) == 0: the ray is parallel to the plane; test that before dividing (§7.8.1)";
 }
 
 // ---------------------------------------------------------------- Task 07.3: ray-sphere
@@ -193,7 +193,7 @@ void expectHits(const SphereHits<T>& h, double tNear, double tFar, const char* w
 // float and in double, from the one template.
 TEST(Unit, Task3_RaySphereHitsAtTwoPoints) {
     const char* why = "|P + t d - C|^2 = r^2 is a quadratic in t; its two roots, smaller first "
-                      "(§7.7.2)";
+                      "(§7.8.2)";
     expectHits(
         intersectRaySphere(RayT<double>{{0, 0, 0}, {0, 0, 1}}, SphereT<double>{{0, 0, 5}, 1}), 4, 6,
         why);
@@ -205,20 +205,21 @@ TEST(Unit, Task3_RaySphereHitsAtTwoPoints) {
 TEST(Unit, Task3_DirectionNeedNotBeUnitLength) {
     expectHits(intersectRaySphere(Ray{{0, 0, 0}, {0, 0, 2}}, Sphere{{0, 0, 5}, 1}), 2, 3,
                "t is in lengths of the direction: keep a = dot(d, d) in the quadratic, do not "
-               "assume it is 1 (§7.7.2)");
+               "assume it is 1 (§7.8.2)");
 }
 
 // Along (1, 2, 2), three long, the centre (3, 6, 6) is at t = 3, and a radius of 3 is one
 // step of the direction: t = 2 and 4.
 TEST(Unit, Task3_OffAxisRay) {
     expectHits(intersectRaySphere(Ray{{0, 0, 0}, {1, 2, 2}}, Sphere{{3, 6, 6}, 3}), 2, 4,
-               "a = d.d = 9, the centre at t = d.(C - P) / a = 3, half chord r / |d| = 1 (§7.7.2)");
+               "a = d.d = 9, the centre at t = d.(C - P) / a = 3, half chord r / |d| = 1 "
+               "(§7.8.2)");
 }
 
 // The sphere centred at (0, 2, 5) with radius 1 is 2 away from the z axis: no crossing.
 TEST(Unit, Task3_RayBesideTheSphereMisses) {
     EXPECT_FALSE(intersectRaySphere(Ray{{0, 0, 0}, {0, 0, 1}}, Sphere{{0, 2, 5}, 1}).hit)
-        << "a negative discriminant means the line passes beside the sphere (§7.7.2)";
+        << "a negative discriminant means the line passes beside the sphere (§7.8.2)";
     EXPECT_FALSE(
         intersectRaySphere(RayT<float>{{0, 0, 0}, {0, 0, 1}}, SphereT<float>{{0, 2, 5}, 1}).hit);
 }
@@ -226,7 +227,7 @@ TEST(Unit, Task3_RayBesideTheSphereMisses) {
 // The line x = 1, y = 0 grazes the unit sphere about (0, 0, 5) at (1, 0, 5): one point, t = 5.
 TEST(Unit, Task3_TangentRayTouchesOnce) {
     expectHits(intersectRaySphere(Ray{{1, 0, 0}, {0, 0, 1}}, Sphere{{0, 0, 5}, 1}), 5, 5,
-               "a zero discriminant is a tangent: one point, tNear == tFar (§7.7.2)");
+               "a zero discriminant is a tangent: one point, tNear == tFar (§7.8.2)");
 }
 
 // From the centre itself: the line leaves the sphere at t = -1 behind and t = +1 ahead.
@@ -256,7 +257,7 @@ const glm::dvec2 kA(1, 1), kB(5, 2), kC(2, 4);
 } // namespace
 
 TEST(Unit, Task4_VerticesHaveUnitCoordinates) {
-    const char* why = "at vertex a, (alpha, beta, gamma) = (1, 0, 0), and so on (§7.8.1)";
+    const char* why = "at vertex a, (alpha, beta, gamma) = (1, 0, 0), and so on (§7.9.1)";
     expectCoordinates(barycentric(kA, kA, kB, kC), {1, 0, 0}, why);
     expectCoordinates(barycentric(kB, kA, kB, kC), {0, 1, 0}, why);
     expectCoordinates(barycentric(kC, kA, kB, kC), {0, 0, 1}, why);
@@ -265,7 +266,7 @@ TEST(Unit, Task4_VerticesHaveUnitCoordinates) {
 // The centroid (a + b + c) / 3 = (8/3, 7/3) splits the triangle into three of equal area.
 TEST(Unit, Task4_CentroidHasOneThirdEach) {
     expectCoordinates(barycentric((kA + kB + kC) / 3.0, kA, kB, kC), glm::dvec3(1.0 / 3),
-                      "each coordinate is a sub-triangle's area over the whole (§7.8.1)");
+                      "each coordinate is a sub-triangle's area over the whole (§7.9.1)");
 }
 
 // a = (0, 0), b = (4, 0), c = (0, 4). p = (3, 3) is beyond the edge bc: from
@@ -273,7 +274,7 @@ TEST(Unit, Task4_CentroidHasOneThirdEach) {
 // p = (-1, -1): beta = gamma = -1/4 and alpha = 3/2.
 TEST(Unit, Task4_OutsidePointsHaveANegativeCoordinate) {
     const char* why = "outside the triangle a coordinate is negative: use signed areas, not "
-                      "unsigned areas (absolute values), for the sub-triangles (§7.8.1)";
+                      "unsigned areas (absolute values), for the sub-triangles (§7.9.1)";
     expectCoordinates(barycentric({3, 3}, {0, 0}, {4, 0}, {0, 4}), {-0.5, 0.75, 0.75}, why);
     expectCoordinates(barycentric({-1, -1}, {0, 0}, {4, 0}, {0, 4}), {1.5, -0.25, -0.25}, why);
 }
@@ -281,7 +282,7 @@ TEST(Unit, Task4_OutsidePointsHaveANegativeCoordinate) {
 // On the edge bc, alpha is exactly 0: (2, 2) is the middle of bc.
 TEST(Unit, Task4_PointsOnAnEdgeHaveAZeroCoordinate) {
     expectCoordinates(barycentric({2, 2}, {0, 0}, {4, 0}, {0, 4}), {0, 0.5, 0.5},
-                      "on the edge opposite a, the triangle (p, b, c) has no area (§7.8.1)");
+                      "on the edge opposite a, the triangle (p, b, c) has no area (§7.9.1)");
 }
 
 // The coordinates are the triangle's, not its orientation's: listing the vertices clockwise
@@ -291,7 +292,7 @@ TEST(Unit, Task4_ClockwiseTrianglesGiveTheSameCoordinates) {
     const auto ccw = barycentric(p, kA, kB, kC), cw = barycentric(p, kA, kC, kB);
     ASSERT_TRUE(ccw && cw);
     const char* why = "divide each signed sub-area by the signed area of abc, so the signs "
-                      "cancel for a clockwise triangle (§7.8.1)";
+                      "cancel for a clockwise triangle (§7.9.1)";
     EXPECT_NEAR(cw->x, ccw->x, 1e-12) << why;
     EXPECT_NEAR(cw->y, ccw->z, 1e-12) << why;
     EXPECT_NEAR(cw->z, ccw->y, 1e-12) << why;
@@ -302,10 +303,10 @@ TEST(Unit, Task4_CoordinatesRecombineIntoThePoint) {
     for (glm::dvec2 p : {glm::dvec2(2.5, 2.25), glm::dvec2(-3, 7), glm::dvec2(10, -1)}) {
         const auto abg = barycentric(p, kA, kB, kC);
         ASSERT_TRUE(abg.has_value());
-        EXPECT_NEAR(abg->x + abg->y + abg->z, 1.0, 1e-12) << "alpha + beta + gamma = 1 (§7.8.1)";
+        EXPECT_NEAR(abg->x + abg->y + abg->z, 1.0, 1e-12) << "alpha + beta + gamma = 1 (§7.9.1)";
         const glm::dvec2 q = abg->x * kA + abg->y * kB + abg->z * kC;
         EXPECT_NEAR(glm::distance(p, q), 0.0, 1e-12)
-            << "alpha a + beta b + gamma c must be p (§7.8.1)";
+            << "alpha a + beta b + gamma c must be p (§7.9.1)";
     }
 }
 
@@ -314,14 +315,14 @@ TEST(Unit, Task4_CoordinatesRecombineIntoThePoint) {
 TEST(Unit, Task5_SquareWindsOnceAroundItsInside) {
     for (glm::dvec2 p : {glm::dvec2(1, 1), glm::dvec2(3, 2.5), glm::dvec2(0.5, 3.9)})
         EXPECT_EQ(windingNumber(p, kSquare), 1)
-            << "a counter-clockwise square winds once around its inside (§7.9.1)";
+            << "a counter-clockwise square winds once around its inside (§7.10.1)";
     for (glm::dvec2 p : {glm::dvec2(5, 2), glm::dvec2(2, 5), glm::dvec2(2, -1)})
-        EXPECT_EQ(windingNumber(p, kSquare), 0) << "outside, the winding number is 0 (§7.9.1)";
+        EXPECT_EQ(windingNumber(p, kSquare), 0) << "outside, the winding number is 0 (§7.10.1)";
 }
 
 TEST(Unit, Task5_ClockwiseSquareWindsMinusOnce) {
     EXPECT_EQ(windingNumber({2, 2}, reversed(kSquare)), -1)
-        << "clockwise turns count -1: an edge going down adds -1 (§7.9.1)";
+        << "clockwise turns count -1: an edge going down adds -1 (§7.10.1)";
 }
 
 // In the U's notch, at (3, 4), the ray to the right crosses the notch's right side going down
@@ -329,7 +330,7 @@ TEST(Unit, Task5_ClockwiseSquareWindsMinusOnce) {
 // an arm, at (1, 4): +1 - 1 + 1 = 1.
 TEST(Unit, Task5_PointOutsideAConcavePolygonWindsZero) {
     const char* why = "an edge going down must count -1 and one going up +1: counting "
-                      "crossings without their sign makes 2 out of 0 (§7.9.1)";
+                      "crossings without their sign makes 2 out of 0 (§7.10.1)";
     EXPECT_EQ(windingNumber({3, 4}, kU), 0) << "in the notch: " << why;
     EXPECT_EQ(windingNumber({-1, 1}, kU), 0) << "left of the U: " << why;
     EXPECT_EQ(windingNumber({1, 4}, kU), 1) << "in the left arm: " << why;
@@ -342,20 +343,20 @@ TEST(Unit, Task5_PointOutsideAConcavePolygonWindsZero) {
 TEST(Unit, Task5_PentagramWindsTwiceAroundItsCentre) {
     const Polygon star = pentagram({0.5, 0.5}, 0.45);
     EXPECT_EQ(windingNumber({0.5, 0.5}, star), 2)
-        << "the star turns twice around its centre: add +1 or -1 per crossing (§7.9.2)";
-    EXPECT_EQ(windingNumber({0.5, 0.9}, star), 1) << "in the top point (§7.9.2)";
+        << "the star turns twice around its centre: add +1 or -1 per crossing (§7.10.2)";
+    EXPECT_EQ(windingNumber({0.5, 0.9}, star), 1) << "in the top point (§7.10.2)";
     EXPECT_EQ(windingNumber({0.5, 0.99}, star), 0) << "above the top point";
     EXPECT_EQ(windingNumber({0.1, 0.5}, star), 0) << "left of the star, between two points";
 }
 
-// §7.9.2: the centre of the pentagram (winding 2) is outside by the even-odd rule and inside
+// §7.10.2: the centre of the pentagram (winding 2) is outside by the even-odd rule and inside
 // by the nonzero rule; a point of the star (winding 1) is inside by both; outside is outside.
 TEST(Unit, Task5_EvenOddAndNonzeroDisagreeWhereItWindsTwice) {
     const Polygon star = pentagram({0.5, 0.5}, 0.45);
     EXPECT_FALSE(insidePolygon({0.5, 0.5}, star, FillRule::EvenOdd))
-        << "even-odd: winding 2 is even, so outside (§7.9.2)";
+        << "even-odd: winding 2 is even, so outside (§7.10.2)";
     EXPECT_TRUE(insidePolygon({0.5, 0.5}, star, FillRule::Nonzero))
-        << "nonzero: winding 2 is not 0, so inside (§7.9.2)";
+        << "nonzero: winding 2 is not 0, so inside (§7.10.2)";
     EXPECT_TRUE(insidePolygon({0.5, 0.9}, star, FillRule::EvenOdd));
     EXPECT_TRUE(insidePolygon({0.5, 0.9}, star, FillRule::Nonzero));
     EXPECT_FALSE(insidePolygon({0.1, 0.5}, star, FillRule::EvenOdd));
@@ -366,7 +367,7 @@ TEST(Unit, Task5_EvenOddAndNonzeroDisagreeWhereItWindsTwice) {
 // (In C++, -1 % 2 is -1, not 1.)
 TEST(Unit, Task5_ClockwiseInsideIsInsideByBothRules) {
     const char* why = "winding number -1 is odd and nonzero: test w % 2 != 0, not w % 2 == 1, "
-                      "and w != 0, not w > 0 (§7.9.2)";
+                      "and w != 0, not w > 0 (§7.10.2)";
     EXPECT_TRUE(insidePolygon({2, 2}, reversed(kSquare), FillRule::EvenOdd)) << why;
     EXPECT_TRUE(insidePolygon({2, 2}, reversed(kSquare), FillRule::Nonzero)) << why;
 }
@@ -375,7 +376,7 @@ TEST(Unit, Task5_ClockwiseInsideIsInsideByBothRules) {
 TEST(Unit, Task5_SquareTracedTwiceWindsTwice) {
     Polygon twice = kSquare;
     twice.insert(twice.end(), kSquare.begin(), kSquare.end());
-    EXPECT_EQ(windingNumber({2, 2}, twice), 2) << "each trip around adds 1 (§7.9.2)";
+    EXPECT_EQ(windingNumber({2, 2}, twice), 2) << "each trip around adds 1 (§7.10.2)";
     EXPECT_FALSE(insidePolygon({2, 2}, twice, FillRule::EvenOdd));
     EXPECT_TRUE(insidePolygon({2, 2}, twice, FillRule::Nonzero));
 }
@@ -384,15 +385,15 @@ TEST(Unit, Task5_SquareTracedTwiceWindsTwice) {
 
 TEST(Unit, Task6_CounterClockwiseAreaIsPositive) {
     const Polygon rect{{0, 0}, {4, 0}, {4, 3}, {0, 3}};
-    EXPECT_DOUBLE_EQ(signedArea(rect), 12.0) << "4 x 3, counter-clockwise: +12 (§7.9.3)";
-    EXPECT_DOUBLE_EQ(signedArea(reversed(rect)), -12.0) << "clockwise: -12 (§7.9.3)";
+    EXPECT_DOUBLE_EQ(signedArea(rect), 12.0) << "4 x 3, counter-clockwise: +12 (§7.10.3)";
+    EXPECT_DOUBLE_EQ(signedArea(reversed(rect)), -12.0) << "clockwise: -12 (§7.10.3)";
 }
 
 // The right triangle with legs 4 and 3 has area 6; the U has 6 x 5 - 2 x 3 = 24.
 TEST(Unit, Task6_TriangleAndConcavePolygon) {
     EXPECT_DOUBLE_EQ(signedArea({{0, 0}, {4, 0}, {0, 3}}), 6.0);
     EXPECT_DOUBLE_EQ(signedArea(kU), 24.0)
-        << "a concave polygon: the triangles from a fixed point add with their signs (§7.9.3)";
+        << "a concave polygon: the triangles from a fixed point add with their signs (§7.10.3)";
 }
 
 // Measured from the centre of a pentagram of circumradius R, each of its 5 edges spans 144
@@ -401,7 +402,7 @@ TEST(Unit, Task6_TriangleAndConcavePolygon) {
 TEST(Unit, Task6_PentagramCountsItsCentreTwice) {
     const double R = 0.45;
     EXPECT_NEAR(signedArea(pentagram({0.5, 0.5}, R)), 2.5 * R * R * std::sin(0.8 * M_PI), 1e-14)
-        << "each region counts as many times as the polygon winds around it (§7.9.3)";
+        << "each region counts as many times as the polygon winds around it (§7.10.3)";
 }
 
 TEST(Unit, Task6_FewerThanThreeVerticesEncloseNothing) {
@@ -415,7 +416,7 @@ TEST(Unit, Task6_FewerThanThreeVerticesEncloseNothing) {
 TEST(Unit, Task7_SquareInTheXYPlaneFacesUpZ) {
     const std::vector<glm::dvec3> ccw{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
     EXPECT_EQ(newellNormal(ccw), glm::dvec3(0, 0, 1))
-        << "counter-clockwise seen from +z: the normal is +z, its length the area 1 (§7.9.4)";
+        << "counter-clockwise seen from +z: the normal is +z, its length the area 1 (§7.10.4)";
     EXPECT_EQ(newellNormal({ccw.rbegin(), ccw.rend()}), glm::dvec3(0, 0, -1));
 }
 
@@ -427,7 +428,7 @@ TEST(Unit, Task7_TiltedRectangleHasItsVectorArea) {
     const glm::dvec3 n = newellNormal({p, p + u, p + u + v, p + v});
     const char* why = "expected u x v = (-6, 6, -3): a component with the wrong sign is a sign "
                       "error in one of Newell's sums; n.x pairs (y_i - y_j) with (z_i + z_j), "
-                      "and so on cyclically (§7.9.4)";
+                      "and so on cyclically (§7.10.4)";
     EXPECT_NEAR(n.x, -6.0, 1e-12) << why;
     EXPECT_NEAR(n.y, 6.0, 1e-12) << why;
     EXPECT_NEAR(n.z, -3.0, 1e-12) << why;
@@ -438,7 +439,7 @@ TEST(Unit, Task7_TiltedRectangleHasItsVectorArea) {
 TEST(Unit, Task7_LengthIsTheArea) {
     const glm::dvec3 n = newellNormal({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
     EXPECT_NEAR(glm::distance(n, glm::dvec3(0.5)), 0.0, 1e-15)
-        << "the vector's length is the polygon's area: half of Newell's sums (§7.9.4)";
+        << "the vector's length is the polygon's area: half of Newell's sums (§7.10.4)";
 }
 
 // The U at height z = 7, listed from its reflex corner (4, 2): the cross product of the first
@@ -453,7 +454,7 @@ TEST(Unit, Task7_ConcavePolygonIsNotFlipped) {
     const glm::dvec3 n = newellNormal(u);
     EXPECT_NEAR(glm::distance(n, glm::dvec3(0, 0, 24)), 0.0, 1e-12)
         << "a normal from the first corner flips at a reflex vertex; sum over all edges "
-           "(§7.9.4)";
+           "(§7.10.4)";
 }
 
 // ---------------------------------------------------------------- Images
@@ -462,8 +463,8 @@ namespace {
 constexpr int kPictureSize = 200;
 constexpr const char* kInsideHint =
     "Compare output.png with reference.png. Bands filled to the left of the star: crossings "
-    "counted without their sign (§7.9.1). Centre filled under even-odd, or empty under nonzero: "
-    "the rules swapped (§7.9.2).";
+    "counted without their sign (§7.10.1). Centre filled under even-odd, or empty under nonzero: "
+    "the rules swapped (§7.10.2).";
 } // namespace
 
 TEST(Images, Task5_PentagramEvenOdd) {
@@ -482,7 +483,7 @@ TEST(Images, Task5_PentagramWindingNumbers) {
         "pentagram_winding", windingMap(pentagram(), kPictureSize),
         "The centre should be dark blue (2), the points light blue (1), the rest white (0). Red "
         "means the signs are reversed; black or dark blue outside the star means crossings "
-        "counted without their sign (§7.9.1).");
+        "counted without their sign (§7.10.1).");
 }
 
 // Red, green and blue at a, b and c, blending between; white outside.
@@ -490,6 +491,6 @@ TEST(Images, Task4_BarycentricTriangle) {
     cg::testing::expectMatchesReference(
         "barycentric", barycentricPicture(PictureTriangle{}, kPictureSize),
         "Colour outside the triangle means no coordinate went negative there: unsigned areas "
-        "(§7.8.1). Colours swapped between the corners: the coordinates are in the wrong order "
+        "(§7.9.1). Colours swapped between the corners: the coordinates are in the wrong order "
         "(alpha belongs to a).");
 }

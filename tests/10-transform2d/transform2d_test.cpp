@@ -13,7 +13,7 @@ TEST(Unit, Task1_TranslationMovesPointsNotVectors) {
     const Mat3 m = translation({3, -2});
     EXPECT_NEAR(glm::distance(applyToPoint(m, {1, 1}), Vec2(4, -1)), 0.0, 1e-15);
     EXPECT_NEAR(glm::distance(applyToVector(m, {1, 1}), Vec2(1, 1)), 0.0, 1e-15)
-        << "a direction (w = 0) is not moved by a translation (§10.3): t goes in the third "
+        << "a direction (w = 0) is not moved by a translation (§10.5): t goes in the third "
            "column, m[2]";
 }
 
@@ -50,7 +50,7 @@ TEST(Unit, Task2_WindowingMapsCorners) {
         << "from.min went to (" << lo.x << ", " << lo.y
         << "), expected to.min (10, 0): the "
            "windowing transform needs a translation (to the origin, scale, back out), not "
-           "only the scale (§10.4)";
+           "only the scale (§10.7)";
     EXPECT_NEAR(glm::distance(applyToPoint(m, {3, 6}), Vec2(14, 2)), 0.0, 1e-14);
     EXPECT_NEAR(glm::distance(applyToPoint(m, {2, 4}), Vec2(12, 1)), 0.0, 1e-14);
 }
@@ -73,7 +73,7 @@ TEST(Unit, Task3_ComposeAppliesTheFirstStepFirst) {
         << "compose({T, R}) took (1, 0) to (" << p.x << ", " << p.y
         << "), expected (0, 2): "
            "steps[0] acts first, so it stands rightmost, M = R T; (1, 1) means the product is "
-           "reversed (§10.5)";
+           "reversed (§10.3.3)";
     EXPECT_LE(maxDifference(compose({}), Mat3(1.0)), 0.0) << "no steps: the identity";
 }
 
@@ -104,7 +104,7 @@ void expectGoodSvd(const Mat2& m, const std::string& what) {
     EXPECT_LE(maxDifference(glm::transpose(d.V) * d.V, Mat2(1.0)), 1e-13) << what << ": V^T V = I";
     EXPECT_GE(d.s2, 0.0) << what
                          << ": singular values are non-negative; a reflection's sign "
-                            "goes into U or V (§10.3.1)";
+                            "goes into U or V (§10.3.7-10.3.8)";
     EXPECT_GE(d.s1, d.s2) << what << ": singular values are sorted, s1 >= s2";
 }
 } // namespace
@@ -114,7 +114,7 @@ TEST(Unit, Task4_SingularValuesSortedAndNonNegative) {
     const Svd2 d = svd(rows(3, 0, 0, -2));
     EXPECT_NEAR(d.s1, 3, 1e-14);
     EXPECT_NEAR(d.s2, 2, 1e-14) << "singular values are non-negative and sorted: the sign of "
-                                   "a reflection goes into U or V (§10.3.1)";
+                                   "a reflection goes into U or V (§10.3.7-10.3.8)";
     const Svd2 e = svd(rows(1, 0, 0, 5));
     EXPECT_NEAR(e.s1, 5, 1e-14) << "sorted: the larger first";
     EXPECT_NEAR(e.s2, 1, 1e-14);
@@ -161,7 +161,7 @@ TEST(Unit, Task5_FrameToParent) {
     const Frame f{{2, 1}, {0, 2}, {-1, 0}};
     EXPECT_NEAR(glm::distance(applyToPoint(frameToParent(f), {1, 1}), Vec2(1, 3)), 0.0, 1e-15)
         << "(a, b) in the frame is origin + a xAxis + b yAxis in the parent: the axes are the "
-           "first two columns, the origin the third (§10.8)";
+           "first two columns, the origin the third (§10.10)";
     EXPECT_NEAR(glm::distance(applyToPoint(frameToParent(f), {0, 0}), Vec2(2, 1)), 0.0, 1e-15);
 }
 
@@ -185,7 +185,7 @@ TEST(Unit, Task6_NormalStaysPerpendicularUnderNonuniformScale) {
         << "the normal (" << n.x << ", " << n.y
         << ") is not perpendicular to the transformed "
            "tangent: normals transform by the inverse transpose of the linear part, not by the "
-           "matrix (§10.10)";
+           "matrix (§10.12)";
     EXPECT_NEAR(glm::distance(n, Vec2(1, 2) / std::sqrt(5.0)), 0.0, 1e-14);
 }
 
@@ -217,5 +217,5 @@ TEST(Images, Task6_EllipseNormals) {
     cg::testing::expectMatchesReference(
         "normals", normalsPicture(translation({0.3, 0}) * rotation(0.5) * scaling({2.5, 1})),
         "the red normals should stand perpendicular to the ellipse; leaning normals were "
-        "carried by the matrix instead of its inverse transpose (§10.10)");
+        "carried by the matrix instead of its inverse transpose (§10.12)");
 }

@@ -274,7 +274,7 @@ TEST(Unit, Task4_AThirdOfAQuarterTurnIsThirtyDegrees) {
     EXPECT_LT(quatDistance(slerp(Quat{1, 0, 0, 0}, Quat{h, 0, 0, h}, 1.0 / 3), want), 2e-16)
         << "slerp at t = 1/3 of a quarter turn must turn by 30 degrees: weight the keys by "
            "sin((1 - t) W) / sin W and sin(t W) / sin W, W the angle between them on the "
-           "4-sphere (§11.2.6); a normalized lerp is not slerp";
+           "3-sphere (§11.2.6); a normalized lerp is not slerp";
 }
 
 // The rotation from a to slerp(a, b, t) turns by t times the angle from a to b, for every t:

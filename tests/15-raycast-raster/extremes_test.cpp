@@ -139,7 +139,8 @@ void expectCoveredOnce(const std::vector<std::array<ScreenVertex, 3>>& mesh, int
     }
     EXPECT_EQ(holes, 0) << what << ": pixels no triangle covers (cracks along shared edges)";
     EXPECT_EQ(doubles, 0) << what << ": pixels covered twice; on a shared edge the top-left "
-                                     "rule gives a pixel centre to exactly one triangle (§15.6.2)";
+                                     "rule gives a pixel centre to exactly one triangle "
+                                     "(Task 15.5; Pineda 1988)";
 }
 
 // A grid of (n + 1)^2 vertices over [-4, w + 4] x [-4, h + 4], each quad split in two; with

@@ -31,7 +31,7 @@ TEST(Images, Task7_RasterMatchesReference) {
     const cg::Image image = renderRaster(defaultScene(), small(true));
     cg::testing::expectMatchesReference(
         "raster", image,
-        "tasks 15.5-15.8: holes or seams along shared edges are the fill rule (§15.6.2); far "
+        "tasks 15.5-15.8: holes or seams along shared edges are the fill rule (Task 15.5); far "
         "surfaces drawn over near ones are the depth test; shading that slides across the floor "
         "is perspective-incorrect interpolation (§15.6.4)");
 }

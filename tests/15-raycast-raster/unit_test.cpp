@@ -273,7 +273,7 @@ void expectCoverage(std::array<ScreenVertex, 3> t, int w, int h, const char* wha
     int wrong = 0;
     for (size_t i = 0; i < want.size(); ++i) wrong += want[i] != (fb.triangle[i] == 7);
     EXPECT_EQ(wrong, 0) << what << ": pixels covered differently from the rule (pixel centres "
-                                   "at i + 1/2, edge functions, top-left rule; §15.6.2)";
+                                   "at i + 1/2, edge functions, top-left rule; Task 15.5)";
 }
 
 TEST(Unit, Task7_CoversExactlyThePixelCentresInside) {

@@ -87,7 +87,7 @@ TEST(Extremes, Task3_FarAwayPlanesDoNotFight) {
     EXPECT_EQ(f.backPixels, 0)
         << "depth fighting: the back square shows through the front one in " << f.backPixels
         << " pixels with zNear = " << r.zNear << ", zFar = " << r.zFar
-        << ": push the near plane out to the scene's bounding sphere (§16.4; handout, depth "
+        << ": push the near plane out to the scene's bounding sphere (§16.2.5; handout, depth "
            "fighting)";
 }
 

@@ -16,8 +16,8 @@ TEST(Images, Task2_LampMatchesReference) {
     cg::testing::expectMatchesReference(
         "lamp", f.colour,
         "tasks 16.1-16.3: nothing but background is the camera's uniforms or the vertex "
-        "shader's order of matrices (§16.4); flat, unlit parts are the Lambertian term or "
-        "the normals (§16.4); a shade lit on the wrong side is the normal matrix");
+        "shader's order of matrices (§16.3); flat, unlit parts are the Lambertian term or "
+        "the normals (§16.3); a shade lit on the wrong side is the normal matrix");
 }
 
 TEST(Images, Task4_PosedLampMatchesReference) {

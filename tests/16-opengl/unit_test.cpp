@@ -112,7 +112,7 @@ TEST(Unit, Task2_NormalMatrixKeepsNormalsPerpendicular) {
         const double c = glm::dot(glm::normalize(n * normal), glm::normalize(tw));
         EXPECT_NEAR(c, 0.0, 1e-5) << "the transformed normal is not perpendicular to the "
                                      "transformed surface: the normal matrix is the inverse "
-                                     "transpose of the model's 3 x 3 part (§16.4, Chapter 10)";
+                                     "transpose of the model's 3 x 3 part (§16.3, Chapter 10)";
     }
     // A rotation is its own normal matrix.
     const glm::mat4 r = glm::rotate(glm::mat4(1.0f), 1.1f, glm::vec3(0, 1, 0));
@@ -120,7 +120,7 @@ TEST(Unit, Task2_NormalMatrixKeepsNormalsPerpendicular) {
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             EXPECT_NEAR(nr[i][j], r[i][j], 1e-6)
-                << "task 16.2: a rotation is its own normal matrix (§16.4, Chapter 10); column "
+                << "task 16.2: a rotation is its own normal matrix (§16.3, Chapter 10); column "
                 << i << ", row " << j;
 }
 
@@ -170,14 +170,14 @@ TEST(Unit, Task2_LambertianShadingOfOneLight) {
     EXPECT_LT(glm::length(got - want), 2e-3f)
         << "colour (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", "
         << want.y << ", " << want.z << ") = albedo * (ambient + lightColour * cos 60): "
-        << "Lambert's cosine between the unit normal and lightDirection (§16.4)";
+        << "Lambert's cosine between the unit normal and lightDirection (§16.3)";
     // The rig.light behind the surface adds nothing, never a negative amount.
     rig.setVec3("lightDirection", glm::vec3(0.0f, 0.0f, -1.0f));
     rig.target->clear({0, 0, 0, 1});
     const glm::vec3 behind = rig.drawAndReadCentre(facing({0, 0, 1}));
     EXPECT_LT(glm::length(behind - rig.albedo * rig.ambient), 2e-3f)
         << "task 16.2: a light behind the surface must leave only the ambient term: "
-           "max(0, n . l) (§16.4)";
+           "max(0, n . l) (§16.3)";
 }
 
 TEST(Unit, Task2_InterpolatedNormalsAreRenormalized) {
@@ -188,7 +188,7 @@ TEST(Unit, Task2_InterpolatedNormalsAreRenormalized) {
     const glm::vec3 want = rig.albedo * (rig.ambient + rig.light);
     EXPECT_LT(glm::length(got - want), 2e-3f)
         << "a normal of length 2 shades brighter than a unit one: normalize the interpolated "
-           "normal in the fragment shader (§16.4)";
+           "normal in the fragment shader (§16.3)";
 }
 
 TEST(Unit, Task2_NormalsUseTheNormalMatrix) {
@@ -208,7 +208,7 @@ TEST(Unit, Task2_NormalsUseTheNormalMatrix) {
     EXPECT_LT(glm::length(got - want), 2e-3f)
         << "colour (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", "
         << want.y << ", " << want.z << ") for a light along the true normal: transform normals "
-        << "by the normalMatrix uniform, not by the model matrix (§16.4; the model's non-uniform "
+        << "by the normalMatrix uniform, not by the model matrix (§16.3; the model's non-uniform "
            "scale tilts them)";
 }
 
@@ -224,22 +224,22 @@ cg::Camera lookingDownMinusZ() {
 TEST(Unit, Task3_DepthRangeHugsTheSphere) {
     const DepthRange on = depthRange(lookingDownMinusZ(), {0, 0, -10}, 2.0);
     EXPECT_NEAR(on.zNear, 8.0, 1e-9)
-        << "task 16.3: a sphere of radius 2 at distance 10 begins at depth 8 (§16.4)";
+        << "task 16.3: a sphere of radius 2 at distance 10 begins at depth 8 (§16.2.5)";
     EXPECT_NEAR(on.zFar, 12.0, 1e-9)
-        << "task 16.3: a sphere of radius 2 at distance 10 ends at depth 12 (§16.4)";
+        << "task 16.3: a sphere of radius 2 at distance 10 ends at depth 12 (§16.2.5)";
     // Off to the side: the planes are distances along the view direction, not from the eye
     // (sqrt(109) = 10.44 would cut the sphere).
     const DepthRange off = depthRange(lookingDownMinusZ(), {3, 0, -10}, 2.0);
-    EXPECT_NEAR(off.zNear, 8.0, 1e-9) << "measure along the view direction (§16.4)";
-    EXPECT_NEAR(off.zFar, 12.0, 1e-9) << "measure along the view direction (§16.4)";
+    EXPECT_NEAR(off.zNear, 8.0, 1e-9) << "measure along the view direction (§16.2.5)";
+    EXPECT_NEAR(off.zFar, 12.0, 1e-9) << "measure along the view direction (§16.2.5)";
 }
 
 TEST(Unit, Task3_DepthRangeKeepsNearPositiveInsideTheSphere) {
     const DepthRange r = depthRange(lookingDownMinusZ(), {0, 0, -1}, 5.0);
-    EXPECT_NEAR(r.zFar, 6.0, 1e-9) << "task 16.3: the far plane is d + r = 1 + 5 (§16.4)";
+    EXPECT_NEAR(r.zFar, 6.0, 1e-9) << "task 16.3: the far plane is d + r = 1 + 5 (§16.2.5)";
     EXPECT_NEAR(r.zNear, 6.0 / kMaxFarOverNear, 1e-12)
         << "task 16.3: with the eye inside the sphere d - r is negative: the near plane is "
-           "then zFar / kMaxFarOverNear, positive and no closer (§16.4)";
+           "then zFar / kMaxFarOverNear, positive and no closer (§16.2.5)";
 }
 
 TEST(Unit, Task3_CameraUniformsAreViewAndProjection) {
@@ -387,14 +387,14 @@ TEST(Unit, Task5_IdBufferHoldsEachPart) {
             << "the id buffer at the centre of the " << partName(part) << " (pixel " << p.x << ", "
             << p.y << ") holds " << rig.idAt(p)
             << ": the fragment shader must write the partId uniform to "
-               "output 1 (§16.4)";
+               "output 1 (§16.2.10)";
     }
     const glm::ivec2 desk = pixelOf({-0.8, 0.0, 0.3}, kWidth, kHeight);
     EXPECT_EQ(rig.idAt(desk), uint32_t(kDesk))
         << "task 16.5: the id buffer on the desk (pixel " << desk.x << ", " << desk.y
-        << ") must hold the desk's id (§16.4)";
+        << ") must hold the desk's id (§16.2.10)";
     EXPECT_EQ(rig.idAt({0, 0}), uint32_t(kBackground))
-        << "task 16.5: the sky in the top-left corner keeps the cleared id (§16.4)";
+        << "task 16.5: the sky in the top-left corner keeps the cleared id (§16.2.10)";
 }
 
 // Four rectangles of ids 1 to 4 drawn by the test's own program, of different sizes so that
@@ -456,7 +456,7 @@ TEST(Unit, Task5_PickLeavesTheColourReadable) {
     EXPECT_LT(glm::length(sky - glm::vec3(0.2f, 0.4f, 0.6f)), 1e-6f)
         << "after pick, read() returns (" << sky.x << ", " << sky.y << ", " << sky.z
         << ") instead of the colour: task 16.5, set the read buffer back to "
-           "GL_COLOR_ATTACHMENT0 (§16.4)";
+           "GL_COLOR_ATTACHMENT0 (§16.2.10)";
 }
 
 TEST(Unit, Task5_PickNamesTheArmUnderItsCentre) {

@@ -40,7 +40,7 @@ TEST(Extremes, Task6_FurnaceAlbedoNearOne) {
     EXPECT_LT(std::abs(z), 5.0) << "Task 32.6, albedo 0.99: radiance " << m.mean << " +- "
                                 << std::sqrt(m.variance) << ", exactly 1 (z = " << z
                                 << "): Russian roulette must divide by the survival "
-                                   "probability (§32.5.3)";
+                                   "probability (§32.5.2)";
 }
 
 // Guards against fireflies from a tiny bright light: the lamp shrunk to 1/50 of its side with

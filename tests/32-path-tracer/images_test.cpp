@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kHint =
     "Too dark all over: rays that start on their own surface hit it (offsetOrigin, §32.5.1). "
-    "Too bright: light counted twice (MIS weights, §32.5.4), or light samples weighted by their "
+    "Too bright: light counted twice (MIS weights, §31.18.4), or light samples weighted by their "
     "density per square metre, without the geometry term r^2 / cos (§32.5.2). Open z.png: red "
     "tiles are too bright, blue too dark.";
 

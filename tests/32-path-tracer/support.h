@@ -27,7 +27,7 @@ inline cg::Scene cornellBox() {
     return cg::loadScene(std::string(CG_LAB_DATA_DIR) + "/scene.json", labSceneFeatures());
 }
 
-// The white furnace (§32.6 of the handout): the inside of a closed cube whose every wall
+// The white furnace (Task 32.6 of the handout): the inside of a closed cube whose every wall
 // reflects a fraction `albedo` diffusely and emits radiance `emission`. Radiance is the same
 // everywhere and in every direction, L = Le + a L, so L = Le / (1 - a) at every pixel.
 inline cg::Scene furnace(glm::vec3 albedo, glm::vec3 emission) {

@@ -29,13 +29,13 @@ TEST(Unit, Task1_DirectionsAreUnitAndAboveTheSurface) {
         for (int i = 0; i < 2000; ++i) {
             const DirectionSample d = draw(s, kTilted, rng.uniformDouble(), rng.uniformDouble());
             ASSERT_NEAR(glm::length(d.direction), 1.0, 1e-12)
-                << "Task 32.1: directions must be unit (§30.5.2)";
+                << "Task 32.1: directions must be unit (§30.3.6, §30.3.8)";
             ASSERT_GE(glm::dot(d.direction, kTilted), -1e-12)
                 << "Task 32.1: a direction below the surface: build it in the normal's frame "
-                   "(fromLocal, §30.5.2)";
+                   "(fromLocal, §30.3.6, §30.3.8)";
             ASSERT_NEAR(d.pdf, hemispherePdf(s, kTilted, d.direction), 1e-9)
                 << "Task 32.1: the pdf returned with a sample must be hemispherePdf at that "
-                   "direction (§30.5.2)";
+                   "direction (§30.3.6, §30.3.8)";
         }
 }
 
@@ -51,7 +51,7 @@ TEST(Unit, Task1_CosineMomentsMatchTheirPdfs) {
         EXPECT_LT(std::abs(cg::zScore(c, expected)), 5.0)
             << (s == Sampler::Uniform ? "uniform" : "cosine")
             << " sampler: E[cos theta] = " << c.mean() << ", expected " << expected
-            << ". Cosine-weighted: a uniform point on the disk needs r = sqrt(u1) (§30.5.2)";
+            << ". Cosine-weighted: a uniform point on the disk needs r = sqrt(u1) (§30.3.8)";
     }
 }
 
@@ -69,7 +69,7 @@ TEST(Unit, Task1_PdfsIntegrateToOne) {
         }
         EXPECT_LT(std::abs(cg::zScore(integral, 1.0)), 5.0)
             << "Task 32.1: the density integrates to " << integral.mean()
-            << ", not 1 (§30.5.2: uniform 1 / (2 pi), cosine cos(theta) / pi)";
+            << ", not 1 (§30.3.6, §30.3.8: uniform 1 / (2 pi), cosine cos(theta) / pi)";
     }
     EXPECT_EQ(hemispherePdf(Sampler::Cosine, kTilted, -kTilted), 0.0)
         << "Task 32.1: no density below the surface";
@@ -82,7 +82,7 @@ TEST(Unit, Task2_LambertianIsAlbedoOverPi) {
     m.diffuse = {0.5f, 0.25f, 1.0f};
     const glm::dvec3 n(0, 1, 0), wi = glm::normalize(glm::dvec3(1, 1, 0)), wo(0, 1, 0);
     const glm::vec3 f = bsdf(m, n, wi, wo);
-    const char* hint = "Task 32.2: a Lambertian surface's BSDF is rho_d / pi (§32.2)";
+    const char* hint = "Task 32.2: a Lambertian surface's BSDF is rho_d / pi (§32.3)";
     EXPECT_NEAR(f.r, 0.5 / kPi, 1e-6) << hint;
     EXPECT_NEAR(f.g, 0.25 / kPi, 1e-6) << hint;
     EXPECT_NEAR(f.b, 1.0 / kPi, 1e-6) << hint;
@@ -99,10 +99,10 @@ TEST(Unit, Task2_GlossyPeakAndReciprocity) {
     const glm::dvec3 mirror(-wi.x, -wi.y, wi.z);
     // At the mirror direction the half vector is the normal: cos(theta_h) = 1.
     EXPECT_NEAR(bsdf(m, n, wi, mirror).r, 0.2 / kPi + 0.7 * 48 / (8 * kPi), 1e-5)
-        << "Task 32.2: the lobe's peak is rho_s (s + 8) / (8 pi) (§32.2)";
+        << "Task 32.2: the lobe's peak is rho_s (s + 8) / (8 pi) (§32.3)";
     const glm::dvec3 wo = glm::normalize(glm::dvec3(-0.2, 0.5, 0.7));
     EXPECT_NEAR(bsdf(m, n, wi, wo).g, bsdf(m, n, wo, wi).g, 1e-6)
-        << "Task 32.2: f(wi, wo) = f(wo, wi) (§32.2)";
+        << "Task 32.2: f(wi, wo) = f(wo, wi) (§32.3)";
 }
 
 // ---- Task 32.3: light sampling
@@ -184,14 +184,14 @@ TEST(Unit, Task3_IrradianceFromTheLampMatchesLambert) {
 // ---- Task 32.4: the power heuristic
 
 TEST(Unit, Task4_WeightsSumToOne) {
-    const char* hint = "Task 32.4: w = pA^2 / (pA^2 + pB^2) (§32.5.4)";
+    const char* hint = "Task 32.4: w = pA^2 / (pA^2 + pB^2) (§31.18.4)";
     EXPECT_NEAR(powerHeuristic(1, 1), 0.5, 1e-12) << hint;
     EXPECT_NEAR(powerHeuristic(2, 1), 0.8, 1e-12) << hint;
     EXPECT_NEAR(powerHeuristic(3, 0), 1.0, 1e-12) << hint << "; the other strategy cannot draw it";
     for (double a : {1e-6, 0.3, 1.0, 7.0, 1e4})
         for (double b : {1e-3, 0.5, 2.0, 1e5})
             EXPECT_NEAR(powerHeuristic(a, b) + powerHeuristic(b, a), 1.0, 1e-12)
-                << "the weights of the two ways to draw one sample must sum to 1 (§32.5.4)";
+                << "the weights of the two ways to draw one sample must sum to 1 (§31.18.4)";
 }
 
 // ---- Task 32.5: ray origins
@@ -230,9 +230,9 @@ TEST(Unit, Task6_WhiteFurnace) {
         EXPECT_LT(std::abs(m.z(1.0)), 5.0)
             << names[k] << ": the furnace's radiance is " << m.mean << " +- "
             << std::sqrt(m.variance) << ", exactly 1 = Le / (1 - albedo) (z = " << m.z(1.0)
-            << "). Check: the throughput f cos(theta) / pdf (§32.4); light samples need the "
-               "geometry term (§32.5.2); MIS weights that sum to 1 (§32.5.4); Russian roulette "
-               "divides by the survival probability (§32.5.3)";
+            << "). Check: the throughput f cos(theta) / pdf (§32.5); light samples need the "
+               "geometry term (§32.5.2); MIS weights that sum to 1 (§31.18.4); Russian roulette "
+               "divides by the survival probability (§32.5.2)";
     }
 }
 

@@ -26,9 +26,9 @@ TEST(Unit, Task1_NormalStaysPerpendicularUnderUnevenScale) {
                     m2 = glm::normalize(glm::mat3(mv) * t2);
     EXPECT_NEAR(glm::dot(nn, m1), 0.0f, 1e-5f)
         << "task 33.1: the normal matrix bends normals off the surface under a scale of "
-           "(2, 0.25, 1): the upper 3x3 alone is right only for rotations (§10.10-10.11)";
+           "(2, 0.25, 1): the upper 3x3 alone is right only for rotations (§10.12)";
     EXPECT_NEAR(glm::dot(nn, m2), 0.0f, 1e-5f)
-        << "task 33.1: as above, for the second tangent (§10.10-10.11)";
+        << "task 33.1: as above, for the second tangent (§10.12)";
 }
 
 TEST(Unit, Task1_NormalMatrixOfARotationIsTheRotation) {
@@ -39,7 +39,7 @@ TEST(Unit, Task1_NormalMatrixOfARotationIsTheRotation) {
         for (int k = 0; k < 3; ++k)
             EXPECT_NEAR(n[c][k], r[c][k], 1e-5f)
                 << "task 33.1: for a rotation and a translation the normal matrix is the "
-                   "rotation itself; the translation must not enter (§10.10-10.11; column "
+                   "rotation itself; the translation must not enter (§10.12; column "
                 << c << ")";
 }
 

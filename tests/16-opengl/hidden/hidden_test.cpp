@@ -17,7 +17,7 @@ void expectHidden(const std::string& name, const cg::Image& image, const std::st
 
 TEST(Hidden, Task3_WidePictureMatchesReference) {
     expectHidden("lamp_wide", renderDesk(LampPose{}, 144, 72).colour,
-                 "a 2:1 picture: the projection must use the aspect ratio it is given (§16.4)");
+                 "a 2:1 picture: the projection must use the aspect ratio it is given (§16.2.5)");
 }
 
 TEST(Hidden, Task4_AnotherPoseMatchesReference) {
