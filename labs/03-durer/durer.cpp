@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 namespace durer {
 
@@ -45,6 +46,8 @@ void drawEdgeTable(const Model& model, const ViewSquare& view, cg::Canvas& canva
 // Task 03.4 (§3.5): the file is a sequence of tagged sections, '#' starting a comment:
 //   nVerts: N      then vertTable: and N lines "x y z"
 //   nEdges: M      then edgeTable: and M lines "i j"   (0-based vertex indices)
+// A table's rows may also start with their row number, as the book prints them ("0 x y z",
+// "0 i j"): from 0, in order, and then every row of that table or none of them.
 // On any problem throw cg::InputError(fileName, lineNumber, "what is wrong").
 Model parseModel(std::istream& in, const std::string& fileName) {
     CG_TODO("Task 03.4: read nVerts, vertTable, nEdges and edgeTable");

@@ -50,7 +50,8 @@ bool clipToNearPlane(glm::vec3& a, glm::vec3& b, float nearZ = kNearZ);
 void drawEdgeTable(const Model& model, const ViewSquare& view, cg::Canvas& canvas);
 
 // Task 03.4 (§3.5): reads the tagged model format (nVerts:, vertTable:, nEdges:, edgeTable:,
-// '#' comments). Throws cg::InputError(fileName, line, message) on any malformed input.
+// '#' comments), with rows bare or numbered from 0 as in the book. Throws
+// cg::InputError(fileName, line, message) on any malformed input.
 Model parseModel(std::istream& in, const std::string& fileName);
 
 // Task 03.5 (§3.5): frame `frame` of `frameCount` of a turntable: the model turned about the

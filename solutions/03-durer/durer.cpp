@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 namespace durer {
 
@@ -63,6 +64,8 @@ void drawEdgeTable(const Model& model, const ViewSquare& view, cg::Canvas& canva
 // Task 03.4 (§3.5): the file is a sequence of tagged sections, '#' starting a comment:
 //   nVerts: N      then vertTable: and N lines "x y z"
 //   nEdges: M      then edgeTable: and M lines "i j"   (0-based vertex indices)
+// A table's rows may also start with their row number, as the book prints them ("0 x y z",
+// "0 i j"): from 0, in order, and then every row of that table or none of them.
 // On any problem throw cg::InputError(fileName, lineNumber, "what is wrong").
 Model parseModel(std::istream& in, const std::string& fileName) {
     Model model;
@@ -96,18 +99,43 @@ Model parseModel(std::istream& in, const std::string& fileName) {
         if (words >> extra) fail("unexpected '" + extra + "' after '" + tag + "'");
         return count;
     };
-    // A row of exactly n numbers of type T.
+    auto wholeNumber = [](const std::string& word) {
+        std::istringstream number(word);
+        long value;
+        return (number >> value) && number.eof();
+    };
+    // A row of exactly n numbers of type T, bare or (the book's layout) after its row number.
+    // The table's first row decides which: one value more than n, the first a whole number.
+    bool numbered = false;
     auto row = [&](auto* values, int n, const char* what, long index, long count,
                    const std::string& table) {
         std::istringstream words;
         if (!next(words))
             fail("file ends after " + std::to_string(index) + " of " + std::to_string(count) +
                  " rows of " + table);
-        std::string word;
+        std::vector<std::string> tokens;
+        for (std::string w; words >> w;) tokens.push_back(w);
+        const bool looksNumbered = int(tokens.size()) == n + 1 && wholeNumber(tokens[0]);
+        if (index == 0) numbered = looksNumbered;
+        size_t k0 = 0;
+        if (numbered) {
+            if (int(tokens.size()) == n)
+                fail("a row of " + std::to_string(n) + " values, but the rows of " + table +
+                     " are numbered: each is its row number and " + what +
+                     " (number every row or none)");
+            if (!wholeNumber(tokens[0]))
+                fail("'" + tokens[0] + "' is not a row number: the rows of " + table +
+                     " are numbered (number every row or none)");
+            if (std::stol(tokens[0]) != index)
+                fail("row number " + tokens[0] + " where " + std::to_string(index) +
+                     " was expected (" + table + " is numbered from 0, in order)");
+            k0 = 1;
+        }
         for (int k = 0; k < n; ++k) {
-            if (!(words >> word))
+            if (k0 + k >= tokens.size())
                 fail("expected " + std::string(what) + " in " + table + ", found " +
-                     std::to_string(k) + " number(s)");
+                     std::to_string(k) + " number(s)" + (numbered ? " after the row number" : ""));
+            const std::string& word = tokens[k0 + k];
             std::istringstream number(word);
             if (!(number >> values[k]) || !number.eof() ||
                 (std::is_floating_point_v<std::remove_pointer_t<decltype(values)>> &&
@@ -117,7 +145,11 @@ Model parseModel(std::istream& in, const std::string& fileName) {
                           ? "vertex index"
                           : "finite number"));
         }
-        if (words >> word) fail("too many values in a row of " + table + ": '" + word + "'");
+        if (tokens.size() > k0 + n)
+            fail("too many values in a row of " + table + ": '" + tokens[k0 + n] + "'" +
+                 (looksNumbered && !numbered
+                      ? " (a row number? the table's first row has none: number every row or none)"
+                      : ""));
     };
 
     const long nVerts = expectTag("nVerts:", true);

@@ -42,7 +42,7 @@ cg::Image wireframe(const Model& m, const ViewSquare& view = {}) {
 
 constexpr const char* kDrawHint =
     "Compare output.png with reference.png: mirrored left-right means x was not flipped "
-    "(§3.3, Eq. 3.3); squashed or shifted means the view square was normalized with the wrong "
+    "(§3.3's program; Eq. 3.3 only normalizes); squashed or shifted means the view square was normalized with the wrong "
     "range; a missing edge means the edge loop skips one (§3.3).";
 
 } // namespace
@@ -78,8 +78,9 @@ TEST(Unit, Task2_FlipsX) {
     const glm::vec2 right = durer::viewSquareToUnit({1, 0}, view);
     const glm::vec2 left = durer::viewSquareToUnit({-1, 0}, view);
     EXPECT_FLOAT_EQ(right.x, 0.0f) << "x not flipped: view.max.x must map to u = 0 because the "
-                                      "viewer looks along +z (§3.3, Eq. 3.3)";
-    EXPECT_FLOAT_EQ(left.x, 1.0f) << "x not flipped: view.min.x must map to u = 1 (§3.3, Eq. 3.3)";
+                                      "viewer looks along +z (the flip is in §3.3's program, "
+                                      "not in Eq. 3.3)";
+    EXPECT_FLOAT_EQ(left.x, 1.0f) << "x not flipped: view.min.x must map to u = 1 (§3.3)";
     EXPECT_FLOAT_EQ(right.y, 0.5f);
 }
 
@@ -178,6 +179,26 @@ TEST(Unit, Task4_ReadsEveryShippedModel) {
 }
 
 // ---------------------------------------------------------------- Task 03.5: the turntable
+
+// The book prints its tables with a row number in front of each row (§3.5); the same model
+// numbered and bare must read the same. The first row of each table decides its layout.
+TEST(Unit, Task4_ReadsNumberedRowsAsTheBookPrintsThem) {
+    const Model bare = parse("nVerts: 3\nvertTable:\n0 0 1\n1 0 1\n1 1 1\n"
+                             "nEdges: 2\nedgeTable:\n0 1\n1 2\n");
+    const Model numbered = parse("nVerts: 3\nvertTable:\n0  0 0 1\n1  1 0 1   # one\n2  1 1 1\n"
+                                 "nEdges: 2\nedgeTable:\n0  0 1\n1  1 2\n");
+    expectSameModel(numbered, bare, 0);
+    // Only one table numbered is fine too; each table chooses for itself.
+    const Model mixedTables = parse("nVerts: 3\nvertTable:\n0 0 0 1\n1 1 0 1\n2 1 1 1\n"
+                                    "nEdges: 2\nedgeTable:\n0 1\n1 2\n");
+    expectSameModel(mixedTables, bare, 0); // a numbered vertTable, then a bare edgeTable
+    // A row of four numbers whose first is 0 is the book's row 0, not a row one value too long.
+    const Model one = parse("nVerts: 1\nvertTable:\n0 1 2 3\nnEdges: 0\nedgeTable:\n");
+    ASSERT_EQ(one.vertices.size(), 1u);
+    EXPECT_EQ(one.vertices[0], glm::vec3(1, 2, 3))
+        << "'0 1 2 3' as the first row of vertTable is row 0 at (1, 2, 3): the book's layout "
+           "(§3.5, Task 03.4)";
+}
 
 TEST(Unit, Task5_FrameZeroIsTheModel) {
     const Model cube = models::cube();

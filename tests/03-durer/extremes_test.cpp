@@ -163,8 +163,39 @@ TEST(BadInput, Task4_NonFiniteCoordinate) {
     expectBad("nVerts: 1\nvertTable:\n0 1e99 1\n", 3, "'1e99'");
 }
 TEST(BadInput, Task4_TooFewCoordinates) { expectBad("nVerts: 1\nvertTable:\n0 1\n", 3, "3 numbers"); }
+// "0 1 2 3" is now the book's numbered row 0 (Unit.Task4_ReadsNumberedRowsAsTheBookPrintsThem):
+// a row is too long when its first value cannot be a row number, or when it has two too many.
 TEST(BadInput, Task4_TooManyCoordinates) {
-    expectBad("nVerts: 1\nvertTable:\n0 1 2 3\n", 3, "too many");
+    expectBad("nVerts: 1\nvertTable:\n0.5 1 2 3\n", 3, "too many");
+    expectBad("nVerts: 1\nvertTable:\n0 1 2 3 4\n", 3, "too many");
+    expectBad(kHeader + "nEdges: 1\nedgeTable:\n0 0 1 1\n", 7, "too many");
+}
+// The book's layout: each row's number is its place in the table, counted from 0.
+TEST(BadInput, Task4_RowNumberOutOfOrder) {
+    expectBad("nVerts: 3\nvertTable:\n0 0 0 1\n1 1 0 1\n3 1 1 1\n", 5, "row number 3");
+    expectBad("nVerts: 1\nvertTable:\n1 0 0 1\n", 3, "row number 1");
+    expectBad(kHeader + "nEdges: 2\nedgeTable:\n0 0 1\n0 1 0\n", 8, "row number 0");
+}
+// A table is numbered throughout or not at all: its first row decides.
+TEST(BadInput, Task4_NumberedAndBareRowsMixed) {
+    expectBad("nVerts: 2\nvertTable:\n0 0 0 1\n1 0 1\n", 4, "every row or none");
+    expectBad("nVerts: 2\nvertTable:\n0 0 1\n1 1 0 1\n", 4, "every row or none");
+    expectBad(kHeader + "nEdges: 2\nedgeTable:\n0 0 1\n1 0\n", 8, "every row or none");
+}
+// data/book-cube.txt is the book's cube in its own layout. Its last edge row joins vertex 7 to
+// vertex 8 of an 8-vertex table (0..7): the parser must say so, at that row (line 26).
+TEST(BadInput, Task4_TheBooksCubeStopsAtItsLastEdge) {
+    try {
+        durer::readModelFile(std::string(CG_LAB_DATA_DIR) + "/book-cube.txt");
+        ADD_FAILURE() << "book-cube.txt's last edge row, '11  7  8', names vertex 8 of 8 "
+                         "vertices (0..7): parseModel must throw cg::InputError (Task 03.4)";
+    } catch (const cg::InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("book-cube.txt:26: "), std::string::npos)
+            << "the error must name the file and the line of the bad row, 26 (Task 03.4); "
+               "got: " << m;
+        EXPECT_NE(m.find("out of range"), std::string::npos) << "got: " << m;
+    }
 }
 TEST(BadInput, Task4_MissingTag) { expectBad("nVerts: 1\n0 0 1\n", 2, "vertTable:"); }
 TEST(BadInput, Task4_CountThatIsNotANumber) { expectBad("nVerts: eight\n", 1, "whole number"); }
@@ -183,6 +214,23 @@ TEST(BadInput, Task4_DriverRejectsABadFileWithOneLineAndNoOutput) {
                                  (dir / "out").string(), err);
     EXPECT_EQ(rc, 1) << "exit code 1 on bad input; stderr was: " << err;
     EXPECT_NE(err.find("bad.txt:4: "), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    EXPECT_TRUE(fs::is_empty(dir / "out")) << "no output may be written on bad input";
+    fs::remove_all(dir);
+}
+
+// The book's cube as printed: the driver stops at its last edge row with one line that names
+// the file and the line (what a student running it sees; the handout says what the book meant).
+TEST(BadInput, Task4_DriverNamesTheBooksCubesBadEdgeRow) {
+    const fs::path dir = fs::temp_directory_path() / ("durer-book-" + std::to_string(getpid()));
+    fs::create_directories(dir / "out");
+    std::string err;
+    const int rc = cg::testing::runLabDriver(
+        "--model " + std::string(CG_LAB_DATA_DIR) + "/book-cube.txt --out " + (dir / "out").string(),
+        err);
+    EXPECT_EQ(rc, 1) << "exit code 1 on the book's cube as printed; stderr was: " << err;
+    EXPECT_NE(err.find("book-cube.txt:26: "), std::string::npos)
+        << "the one line must name book-cube.txt and line 26, the row '11  7  8': " << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
     EXPECT_TRUE(fs::is_empty(dir / "out")) << "no output may be written on bad input";
     fs::remove_all(dir);
