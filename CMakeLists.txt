@@ -23,7 +23,7 @@ file(WRITE ${CMAKE_BINARY_DIR}/bin/cg-source-root.txt "${CMAKE_SOURCE_DIR}\n")
 
 # Warnings on, results reproducible: IEEE arithmetic as written (no unsafe-math shortcuts),
 # no fused multiply-adds that would move
-# results between compilers and CPUs (DESIGN.md, "Determinism"). __FILE__ is made relative to
+# results between compilers and CPUs (common/README.md, "Determinism"). __FILE__ is made relative to
 # the source tree so "not implemented" messages read labs/03-durer/durer.cpp:41.
 add_compile_options(-Wall -Wextra -Wpedantic -Winvalid-pch -ffp-contract=off
                     -fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)

@@ -662,7 +662,7 @@ def cmd_meta(args):
 
 
 def meta_citations(args):
-    """Every citation of the book names something it has (DESIGN.md: Citations). A section
+    """Every citation of the book names something it has (common/README.md: Citations). A section
     (§N, §N.M, §N.M.K, and the far end of a range such as §7.6-7.10 or a list after §§) must
     be in the kit's copy of the contents, handouts/book/contents.txt. An equation, figure,
     table, listing or (inline) exercise numbered N.M must be in an existing chapter N, and when

@@ -1,4 +1,4 @@
-# cg_add_lab(): declares one lab and builds it in every flavour (DESIGN.md, "How a lab is built").
+# cg_add_lab(): declares one lab and builds it in every flavour (common/README.md, "How a lab is built").
 #
 #   cg_add_lab(03-durer
 #       TITLE   "An ancient renderer: Dürer's perspective"
@@ -414,7 +414,7 @@ function(_cg_lab_test_binary id nn target lablib driver)
     endif()
 endfunction()
 
-# The instructor's meta-checks (DESIGN.md, "Mutants prove the tests bite"):
+# The instructor's meta-checks (common/README.md, "Mutants prove the tests bite"):
 #   the untouched starter fails every graded test with "not implemented";
 #   every mutant fails the test named in its patch, with the message named there;
 #   every committed reference is reproduced by the solution, and no reference is orphaned.
@@ -450,7 +450,7 @@ function(_cg_lab_meta_checks id nn student_names)
 
     file(GLOB patches CONFIGURE_DEPENDS ${testdir}/mutants/*.patch)
     if(NOT patches)
-        message(FATAL_ERROR "lab ${id}: no mutants in ${testdir}/mutants (DESIGN.md asks for some)")
+        message(FATAL_ERROR "lab ${id}: no mutants in ${testdir}/mutants (common/README.md asks for some)")
     endif()
     foreach(patchfile IN LISTS patches)
         get_filename_component(name ${patchfile} NAME_WE)

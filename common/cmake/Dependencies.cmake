@@ -1,4 +1,4 @@
-# System packages only (DESIGN.md): tools/labs installs them on Debian/Ubuntu.
+# System packages only (common/README.md): tools/labs installs them on Debian/Ubuntu.
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
@@ -14,7 +14,7 @@ find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 find_program(PATCH_EXECUTABLE patch REQUIRED)
 
 # Debian 12's OpenImageIO target lists /usr/include/opencv4, which exists only when OpenCV's
-# headers are installed: keep the include directories that exist (DESIGN.md, platform notes).
+# headers are installed: keep the include directories that exist (common/README.md, platform notes).
 get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 set(_oiio_kept "")
 foreach(_dir IN LISTS _oiio_inc)

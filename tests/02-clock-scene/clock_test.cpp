@@ -280,7 +280,7 @@ TEST(Images, Task5_ClockAt6_30) {
 }
 
 // The clock centred on the page's bottom left corner: only a quarter of it is on the page
-// (LABS.md: clipping to the canvas bounds; the canvas clips, the traversal must not).
+// (handouts/README.md: clipping to the canvas bounds; the canvas clips, the traversal must not).
 TEST(Images, Task3_ClippedAtTheCorner) {
     ClockLayout layout;
     layout.centre = {0, 120};

@@ -1,4 +1,4 @@
-// Lab 02-clock-scene at the edges of its domain (LABS.md: hands at 0 and 2*pi, tiny and huge
+// Lab 02-clock-scene at the edges of its domain (handouts/README.md: hands at 0 and 2*pi, tiny and huge
 // canvas scales, clipping to the canvas bounds). Each test names the failure it guards against.
 #include "support.h"
 

@@ -1,4 +1,4 @@
-// Lab 03-durer at the edges of its domain (LABS.md: z near 0 or behind the eye, huge and tiny z,
+// Lab 03-durer at the edges of its domain (handouts/README.md: z near 0 or behind the eye, huge and tiny z,
 // malformed model files). Each test names the failure it guards against.
 #include "cg/testing.h"
 #include "durer.h"

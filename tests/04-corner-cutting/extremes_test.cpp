@@ -1,4 +1,4 @@
-// Lab 04-corner-cutting: extremes (LABS.md: coincident and collinear points, 2 points, very
+// Lab 04-corner-cutting: extremes (handouts/README.md: coincident and collinear points, 2 points, very
 // many steps) and bad input. Each test names the failure it guards against.
 #include "support.h"
 #include <climits>

@@ -1,4 +1,4 @@
-// Lab 07-geometry at the edges of its domain (LABS.md: near-parallel lines, ray-sphere far from
+// Lab 07-geometry at the edges of its domain (handouts/README.md: near-parallel lines, ray-sphere far from
 // the origin, degenerate triangles, points on edges). Each test names the failure it guards
 // against. Expected values are worked out by hand or computed independently in long double.
 #include "geometry.h"

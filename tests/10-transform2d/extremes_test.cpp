@@ -1,4 +1,4 @@
-// Lab 10-transform2d at the edges of its domain (LABS.md: near-singular matrices, huge
+// Lab 10-transform2d at the edges of its domain (handouts/README.md: near-singular matrices, huge
 // translations; and rotations by 2 pi k for large k). Each test names the failure it guards
 // against.
 #include "support.h"

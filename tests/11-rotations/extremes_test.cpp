@@ -1,4 +1,4 @@
-// Lab 11-rotations at the edges of its domain (LABS.md: angles near 0 and near pi, gimbal lock,
+// Lab 11-rotations at the edges of its domain (handouts/README.md: angles near 0 and near pi, gimbal lock,
 // nearly antipodal quaternions, drift after 10^6 compositions). Each test names the failure it
 // guards against and prints what it measured ("measured: ..."), the figures the handout quotes.
 // Expected values are worked out by hand or by the long-double references of reference.h.

@@ -1,4 +1,4 @@
-// Lab 12-typed-geometry at the edges of its domain (LABS.md: projective transforms at w near 0;
+// Lab 12-typed-geometry at the edges of its domain (handouts/README.md: projective transforms at w near 0;
 // here also large coordinates and nearly singular transforms), and calls that must be refused.
 // Each Extremes test names the failure it guards against.
 #include "typed_geometry.h"

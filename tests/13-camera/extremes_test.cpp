@@ -1,4 +1,4 @@
-// Lab 13-camera at the edges of its domain (LABS.md: near 1e-4 with far 1e4, fields of view near
+// Lab 13-camera at the edges of its domain (handouts/README.md: near 1e-4 with far 1e4, fields of view near
 // 0 and near 180 degrees, an up vector along the view direction) and on bad input (values no
 // camera has, malformed scene files, a wrong flag). Each test names the failure it guards against.
 #include "support.h"

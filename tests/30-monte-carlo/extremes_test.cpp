@@ -1,4 +1,4 @@
-// Lab 30-monte-carlo at the edges (LABS.md: a pdf near 0 where the integrand is not; heavy
+// Lab 30-monte-carlo at the edges (handouts/README.md: a pdf near 0 where the integrand is not; heavy
 // tails; 1e8 samples in one sum). Each test names the failure it guards against. Expected
 // values are closed forms, or quadratures written out here.
 #include "monte_carlo.h"

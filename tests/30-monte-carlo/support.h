@@ -14,7 +14,7 @@
 namespace mctest {
 
 // Every estimate's mean must lie within this many standard errors of the exact integral
-// (DESIGN.md). With fixed seeds each test is deterministic; a correct estimator is more than
+// (common/README.md). With fixed seeds each test is deterministic; a correct estimator is more than
 // 5 sigma off with probability 6e-7, while the mistakes the tests name are 30 sigma or more off.
 constexpr double kZBound = 5.0;
 

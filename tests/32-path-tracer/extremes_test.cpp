@@ -1,4 +1,4 @@
-// Lab 32 extremes: where a path tracer's numbers break (LABS.md, row 32).
+// Lab 32 extremes: where a path tracer's numbers break (handouts/README.md, row 32).
 #include "support.h"
 
 #include <cmath>

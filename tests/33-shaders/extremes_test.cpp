@@ -1,4 +1,4 @@
-// Lab 33 extremes (LABS.md): normals of zero length, and a light at the surface. GLSL's
+// Lab 33 extremes (handouts/README.md): normals of zero length, and a light at the surface. GLSL's
 // normalize() of a zero vector is undefined (NaN on Mesa), and a NaN in one pixel of a real
 // renderer spreads through every later pass that filters the picture.
 #include "support.h"

@@ -1,4 +1,4 @@
-// The flags every lab shares (DESIGN.md): each lab asks only for the ones it uses, so
+// The flags every lab shares (common/README.md): each lab asks only for the ones it uses, so
 // `--spp` on a lab without sampling is an error, not a silently ignored number. CLI11 underneath.
 #pragma once
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// Image comparison as the grader does it (DESIGN.md, "Image tests"): dimensions first, then
+// Image comparison as the grader does it (common/README.md, "Image tests"): dimensions first, then
 // per-channel error on display-encoded values, a bound on the fraction of pixels that fail and a
 // hard cap on the largest error. Built on OpenImageIO's ImageBufAlgo::compare.
 #pragma once

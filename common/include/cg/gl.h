@@ -1,4 +1,4 @@
-// OpenGL for the shader labs (DESIGN.md, platform notes): a 3.3 core context made headless
+// OpenGL for the shader labs (common/README.md, platform notes): a 3.3 core context made headless
 // through EGL on Mesa's surfaceless platform (no display, no GPU: llvmpipe draws), an offscreen
 // render target read back into an Image, and shader programs whose every GLSL error is one
 // line, file:line: message. GL functions come from libepoxy (<epoxy/gl.h>).

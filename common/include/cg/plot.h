@@ -1,4 +1,4 @@
-// Log-log plots and CSV tables for the speed/accuracy studies (DESIGN.md, "Speed and
+// Log-log plots and CSV tables for the speed/accuracy studies (common/README.md, "Speed and
 // accuracy"): named series on axes marked in decades, labelled axes, a legend; drawn by Cairo
 // to an Image or a PNG. The numbers behind a plot go to a CSV file beside it.
 #pragma once

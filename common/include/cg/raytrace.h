@@ -1,4 +1,4 @@
-// Ray queries over a scene's triangles through Embree 3 (DESIGN.md): the nearest hit along a
+// Ray queries over a scene's triangles through Embree 3 (common/README.md): the nearest hit along a
 // ray, and whether anything is hit at all (a shadow ray). The labs after chapter 15 trace real
 // scenes with it; lab 37 builds its own acceleration structures and races them against it.
 // Library cg_raytrace (links Embree): a lab asks for it with cg_add_lab(... LIBS cg_raytrace).

@@ -1,4 +1,4 @@
-// Random numbers seeded per pixel and sample (DESIGN.md, "Determinism"): the stream for pixel
+// Random numbers seeded per pixel and sample (common/README.md, "Determinism"): the stream for pixel
 // (x, y), sample s and seed k is the same whatever thread draws it, so images do not depend on
 // thread count or scheduling. PCG32 (pcg-cpp) underneath.
 #pragma once

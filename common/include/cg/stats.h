@@ -1,4 +1,4 @@
-// Statistics for Monte Carlo labs (DESIGN.md, "Tests and grading"): running means and variances,
+// Statistics for Monte Carlo labs (common/README.md, "Tests and grading"): running means and variances,
 // images that carry the variance of each pixel's estimate, and the z-test with which the tests
 // compare a noisy image with a converged reference, never pixel for pixel.
 #pragma once

@@ -1,4 +1,4 @@
-// Timing for the trade studies (DESIGN.md, "Speed and accuracy"): the median of several runs,
+// Timing for the trade studies (common/README.md, "Speed and accuracy"): the median of several runs,
 // so one run disturbed by the machine does not move the result.
 #pragma once
 #include <functional>
