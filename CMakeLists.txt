@@ -23,7 +23,7 @@ file(WRITE ${CMAKE_BINARY_DIR}/bin/cg-source-root.txt "${CMAKE_SOURCE_DIR}\n")
 
 # Warnings on, results reproducible: IEEE arithmetic as written (no unsafe-math shortcuts),
 # no fused multiply-adds that would move
-# results between compilers and CPUs (DESIGN.md, "Determinism"). __FILE__ is made relative to
+# results between compilers and CPUs (common/README.md, "Determinism"). __FILE__ is made relative to
 # the source tree so "not implemented" messages read labs/03-durer/durer.cpp:41.
 add_compile_options(-Wall -Wextra -Wpedantic -Winvalid-pch -ffp-contract=off
                     -fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
@@ -202,7 +202,22 @@ if(CG_HAVE_SOLUTIONS)
                      --lab 03-durer --out ${CMAKE_BINARY_DIR}/gradescope-check)
     add_test(NAME meta.compare_exit_codes
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta compare)
-    set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes
+    # Every book citation (§N.M, Eq. N.M, Figure N.M, ...) in handouts/, labs/, solutions/,
+    # tests/, common/ and README.md names a section of handouts/book/contents.txt (the rule is
+    # in tools/labs.py, meta_citations). The planted fixture (tools/fixtures/citations/) proves
+    # the check bites: the self-test wants exactly its expected.txt, and the plain check on it
+    # must fail.
+    add_test(NAME meta.citations
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations)
+    add_test(NAME meta.citations.planted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
+                     --self-test)
+    add_test(NAME meta.citations.planted_fails
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
+                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/citations)
+    set_tests_properties(meta.citations.planted_fails PROPERTIES WILL_FAIL TRUE)
+    set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes meta.citations
+                         meta.citations.planted meta.citations.planted_fails
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

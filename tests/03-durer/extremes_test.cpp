@@ -1,4 +1,4 @@
-// Lab 03-durer at the edges of its domain (LABS.md: z near 0 or behind the eye, huge and tiny z,
+// Lab 03-durer at the edges of its domain (handouts/README.md: z near 0 or behind the eye, huge and tiny z,
 // malformed model files). Each test names the failure it guards against.
 #include "cg/testing.h"
 #include "durer.h"
@@ -30,24 +30,24 @@ bool finite(glm::vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
 // ---------------------------------------------------------------- near and far
 
-// Guards against: the line-to-line counterexample (§3.5, Inline Exercise 3.4). An edge from
+// Guards against: the line-to-line counterexample (§3.3.1, Inline Exercise 3.4). An edge from
 // (0.5, 0, 2), in front of the eye, to (0.5, 0, -2), behind it, projects its ends to x = 0.25
 // and x = -0.25: joining them would draw a segment across the middle of the picture, although
 // every visible point of the edge is seen at x >= 0.25 (u <= 0.375, 37.5 mm on 100 mm paper).
 TEST(Extremes, Task3_EdgeThroughTheEyePlaneIsClippedNotJoined) {
     const cg::Canvas c = draw(Model{{{0.5f, 0, 2}, {0.5f, 0, -2}}, {{0, 1}}});
     ASSERT_EQ(c.segments().size(), 1u)
-        << "the part of the edge in front of the eye should still be drawn (§3.5)";
+        << "the part of the edge in front of the eye should still be drawn (§3.3.1)";
     for (glm::vec2 p : {c.segments()[0].a, c.segments()[0].b})
         EXPECT_LE(p.x, 37.5f + 1e-3f)
             << "an endpoint behind the eye was projected and joined: clip the edge at z = nearZ "
-               "before projecting (§3.5, Inline Exercise 3.4)";
+               "before projecting (§3.3.1, Inline Exercise 3.4)";
 }
 
 // Guards against: drawing edges that are wholly behind the eye (they project "upside down").
 TEST(Extremes, Task3_EdgeWhollyBehindTheEyeIsNotDrawn) {
     EXPECT_TRUE(draw(Model{{{0.5f, 0.5f, -1}, {-0.5f, 0.2f, -3}}, {{0, 1}}}).segments().empty())
-        << "an edge with z < 0 at both ends is behind the eye: nothing of it is seen (§3.5)";
+        << "an edge with z < 0 at both ends is behind the eye: nothing of it is seen (§3.3.1)";
 }
 
 // Guards against: dividing by z = 0 (an eye-plane vertex gives inf or NaN coordinates).
@@ -120,7 +120,7 @@ void expectBad(const std::string& text, int line, const std::string& what) {
     try {
         durer::parseModel(in, "bad.txt");
         ADD_FAILURE() << "accepted a malformed model; expected an error at bad.txt:" << line
-                      << " about '" << what << "' (Task 03.4, §3.4)";
+                      << " about '" << what << "' (Task 03.4, §3.5)";
     } catch (const cg::InputError& e) {
         const std::string m = e.what();
         EXPECT_EQ(m.rfind("bad.txt:" + std::to_string(line) + ": ", 0), 0u)
@@ -163,8 +163,39 @@ TEST(BadInput, Task4_NonFiniteCoordinate) {
     expectBad("nVerts: 1\nvertTable:\n0 1e99 1\n", 3, "'1e99'");
 }
 TEST(BadInput, Task4_TooFewCoordinates) { expectBad("nVerts: 1\nvertTable:\n0 1\n", 3, "3 numbers"); }
+// "0 1 2 3" is now the book's numbered row 0 (Unit.Task4_ReadsNumberedRowsAsTheBookPrintsThem):
+// a row is too long when its first value cannot be a row number, or when it has two too many.
 TEST(BadInput, Task4_TooManyCoordinates) {
-    expectBad("nVerts: 1\nvertTable:\n0 1 2 3\n", 3, "too many");
+    expectBad("nVerts: 1\nvertTable:\n0.5 1 2 3\n", 3, "too many");
+    expectBad("nVerts: 1\nvertTable:\n0 1 2 3 4\n", 3, "too many");
+    expectBad(kHeader + "nEdges: 1\nedgeTable:\n0 0 1 1\n", 7, "too many");
+}
+// The book's layout: each row's number is its place in the table, counted from 0.
+TEST(BadInput, Task4_RowNumberOutOfOrder) {
+    expectBad("nVerts: 3\nvertTable:\n0 0 0 1\n1 1 0 1\n3 1 1 1\n", 5, "row number 3");
+    expectBad("nVerts: 1\nvertTable:\n1 0 0 1\n", 3, "row number 1");
+    expectBad(kHeader + "nEdges: 2\nedgeTable:\n0 0 1\n0 1 0\n", 8, "row number 0");
+}
+// A table is numbered throughout or not at all: its first row decides.
+TEST(BadInput, Task4_NumberedAndBareRowsMixed) {
+    expectBad("nVerts: 2\nvertTable:\n0 0 0 1\n1 0 1\n", 4, "every row or none");
+    expectBad("nVerts: 2\nvertTable:\n0 0 1\n1 1 0 1\n", 4, "every row or none");
+    expectBad(kHeader + "nEdges: 2\nedgeTable:\n0 0 1\n1 0\n", 8, "every row or none");
+}
+// data/book-cube.txt is the book's cube in its own layout. Its last edge row joins vertex 7 to
+// vertex 8 of an 8-vertex table (0..7): the parser must say so, at that row (line 26).
+TEST(BadInput, Task4_TheBooksCubeStopsAtItsLastEdge) {
+    try {
+        durer::readModelFile(std::string(CG_LAB_DATA_DIR) + "/book-cube.txt");
+        ADD_FAILURE() << "book-cube.txt's last edge row, '11  7  8', names vertex 8 of 8 "
+                         "vertices (0..7): parseModel must throw cg::InputError (Task 03.4)";
+    } catch (const cg::InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("book-cube.txt:26: "), std::string::npos)
+            << "the error must name the file and the line of the bad row, 26 (Task 03.4); "
+               "got: " << m;
+        EXPECT_NE(m.find("out of range"), std::string::npos) << "got: " << m;
+    }
 }
 TEST(BadInput, Task4_MissingTag) { expectBad("nVerts: 1\n0 0 1\n", 2, "vertTable:"); }
 TEST(BadInput, Task4_CountThatIsNotANumber) { expectBad("nVerts: eight\n", 1, "whole number"); }
@@ -183,6 +214,23 @@ TEST(BadInput, Task4_DriverRejectsABadFileWithOneLineAndNoOutput) {
                                  (dir / "out").string(), err);
     EXPECT_EQ(rc, 1) << "exit code 1 on bad input; stderr was: " << err;
     EXPECT_NE(err.find("bad.txt:4: "), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    EXPECT_TRUE(fs::is_empty(dir / "out")) << "no output may be written on bad input";
+    fs::remove_all(dir);
+}
+
+// The book's cube as printed: the driver stops at its last edge row with one line that names
+// the file and the line (what a student running it sees; the handout says what the book meant).
+TEST(BadInput, Task4_DriverNamesTheBooksCubesBadEdgeRow) {
+    const fs::path dir = fs::temp_directory_path() / ("durer-book-" + std::to_string(getpid()));
+    fs::create_directories(dir / "out");
+    std::string err;
+    const int rc = cg::testing::runLabDriver(
+        "--model " + std::string(CG_LAB_DATA_DIR) + "/book-cube.txt --out " + (dir / "out").string(),
+        err);
+    EXPECT_EQ(rc, 1) << "exit code 1 on the book's cube as printed; stderr was: " << err;
+    EXPECT_NE(err.find("book-cube.txt:26: "), std::string::npos)
+        << "the one line must name book-cube.txt and line 26, the row '11  7  8': " << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
     EXPECT_TRUE(fs::is_empty(dir / "out")) << "no output may be written on bad input";
     fs::remove_all(dir);
