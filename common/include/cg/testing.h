@@ -26,7 +26,7 @@ void expectMatchesReferenceIn(const std::string& refDir, const std::string& name
                               const Image& output, const std::string& hint,
                               const CompareThresholds& thresholds);
 
-// A Monte Carlo image test (DESIGN.md): never pixel for pixel, a z-test of the estimate's mean
+// A Monte Carlo image test (common/README.md, "Tests and grading"): never pixel for pixel, a z-test of the estimate's mean
 // against a converged reference, over the whole image and over tiles.
 struct StatisticalCheck {
     int spp = 16;             // samples per pixel of the image under test
