@@ -114,6 +114,11 @@ target_link_libraries(cg_pch_test PRIVATE cg cg_test GTest::gtest)
 target_compile_options(cg_pch_test PRIVATE -O1)
 target_precompile_headers(cg_pch_test PRIVATE <cg/paths.h> <gtest/gtest.h> <cg/compare.h>
                           <glm/glm.hpp> <string> <vector>)
+# The headers themselves are never taken from ccache: a .gch records the absolute paths of the
+# headers it read (for #pragma once), and ccache, told to ignore the source folder's path
+# (CMakeLists.txt), would hand a .gch made in another checkout to this one, whose headers
+# GCC then reads a second time ("redefinition of struct cg::CommonFlags").
+set_target_properties(cg_pch_driver cg_pch_lab cg_pch_test PROPERTIES CXX_COMPILER_LAUNCHER "")
 
 function(cg_add_lab id)
     cmake_parse_arguments(LAB "" "TITLE;HEADER;PICTURE;MUST_NOT_COMPILE;BENCHMARK"
