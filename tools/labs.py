@@ -251,6 +251,8 @@ def strip_hidden_rubrics(dest):
     """The release's rubrics list only what the release can run: no hidden entries."""
     for rubric in Path(dest).glob("tests/*/rubric.json"):
         data = json.loads(rubric.read_text(encoding="utf-8"))
+        data["hidden_points"] = sum(t["points"] for t in data["tasks"]
+                                    if t["visibility"] == "hidden")
         data["tasks"] = [t for t in data["tasks"] if t["visibility"] != "hidden"]
         rubric.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
 
@@ -613,6 +615,10 @@ def gtest_results(binary, extra_env=None, gtest_filter=None):
     return results, r.returncode, ""
 
 
+# What a reason a student reads must never hold (GoogleTest's own words, the grader's folders).
+SCAFFOLDING = ("Value of:", "evaluates to", "Which is:", "Expected equality", "grade-src/")
+
+
 def write_meta(args, check, name, ok, detail, checks=1):
     d = BUILD / "meta"
     d.mkdir(parents=True, exist_ok=True)
@@ -649,6 +655,17 @@ def cmd_meta(args):
         if args.expect.lower() not in f.lower():
             write_meta(args, "mutants", name, False, f"{args.caught_by} fails but its message "
                        f"does not say '{args.expect}': {f.strip()[:300]}")
+        # What the student reads is the grader's reason, not the raw text: it must say the
+        # words too, and carry none of GoogleTest's scaffolding.
+        reason = grader.failure_reason(re.split(r"\n(?=\S+:\d+\n)", f.strip()),
+                                       grader.DEFAULT_LIMITS)
+        if args.expect.lower() not in reason.lower():
+            write_meta(args, "mutants", name, False, f"the grader's reason for {args.caught_by} "
+                       f"does not say '{args.expect}': {reason}")
+        noise = [w for w in SCAFFOLDING if w in reason]
+        if noise:
+            write_meta(args, "mutants", name, False, f"the grader's reason for {args.caught_by} "
+                       f"has GoogleTest's scaffolding ({noise[0]}): {reason}")
         write_meta(args, "mutants", name, True, f"caught by {args.caught_by} saying "
                    f"'{args.expect}'")
     elif args.kind == "refs":

@@ -13,6 +13,7 @@
 #include <cg/error.h>
 #include <cg/image.h>
 #include <cg/parallel.h>
+#include <cg/task_survey.h>
 #include <cg/todo.h>
 #include <cg/viewer.h>
 #include <cmath>
@@ -42,8 +43,9 @@ cg::Image difference(const cg::Image& a, const cg::Image& b, long& differing) {
     return cg::decodeSrgb(d);
 }
 
-// Stops with the list of unwritten tasks before drawing anything half-made.
-void checkTasks() {
+// Which tasks are written: the driver draws each picture whose tasks are all written (the ray
+// caster's comes first, after 15.1-15.4) and names the rest.
+cg::TaskSurvey surveyTasks() {
     const cg::Camera camera;
     const glm::dvec3 o(0.0), x(1, 0, 0), y(0, 1, 0);
     const std::array<ScreenVertex, 3> t = {ScreenVertex{{0, 0}, 0, 1, x},
@@ -51,7 +53,7 @@ void checkTasks() {
                                            ScreenVertex{{0, 4}, 0, 1, {0, 0, 1}}};
     FrameBuffers fb(4, 4);
     // clang-format off
-    cg::checkTasks("15-raycast-raster", {
+    return cg::TaskSurvey("15-raycast-raster", {
         {"15.1", "eye rays", [&] { eyeRay(camera, 4, 4, 2, 2); }},
         {"15.2", "ray-triangle intersection", [&] { intersectTriangle(Ray<double>{o, -x}, x, y, o); }},
         {"15.3", "shading by a point light", [&] { shadePointLight({}, {}, o, y, y); }},
@@ -82,15 +84,24 @@ int main(int argc, char** argv) {
         const cg::Scene scene = cg::loadScene(flags.scene, {.orthographic = false,
                                                             .pointLights = true,
                                                             .glossy = true});
-        checkTasks();
+        cg::TaskSurvey tasks = surveyTasks();
+        // Shading needs 15.3, shadows 15.2 and 15.4 too; the ray caster 15.1 and 15.2; the
+        // rasterizer 15.5 to 15.8 (its shadow rays are the ray caster's).
+        std::vector<std::string> shading = {"15.3"};
+        if (!noShadows) shading.insert(shading.end(), {"15.2", "15.4"});
+        std::vector<std::string> castNeeds = {"15.1", "15.2"}, rasterNeeds = {"15.5", "15.6",
+                                                                             "15.7", "15.8"};
+        castNeeds.insert(castNeeds.end(), shading.begin(), shading.end());
+        rasterNeeds.insert(rasterNeeds.end(), shading.begin(), shading.end());
+        const bool castable = tasks.written(castNeeds), rasterable = tasks.written(rasterNeeds);
         const cg::ThreadLimit limit(flags.threads);
         RenderOptions o;
         o.width = flags.width;
         o.height = flags.height;
         o.shadows = !noShadows;
         o.quiet = flags.quiet;
-        cg::Image cast;
-        if (flags.window) {
+        cg::Image cast, raster;
+        if (castable && flags.window) {
             // The ray caster is the slow one: show its tiles as they finish.
             cg::showWhileRendering("15-raycast-raster: ray casting", o.width, o.height,
                                    [&](cg::ViewerSink& sink) {
@@ -102,24 +113,36 @@ int main(int argc, char** argv) {
                                        };
                                        cast = renderRaycast(scene, shown);
                                    });
-        } else {
+        } else if (castable) {
             cast = renderRaycast(scene, o);
+        } else {
+            tasks.skip("raycast.png", castNeeds);
         }
-        const cg::Image raster = renderRaster(scene, o);
-        long differing = 0;
-        const cg::Image diff = difference(cast, raster, differing);
+        if (rasterable)
+            raster = renderRaster(scene, o);
+        else
+            tasks.skip("raster.png", rasterNeeds);
         const fs::path out(flags.out);
         fs::create_directories(out);
-        for (auto [image, name] : {std::pair{static_cast<const cg::Image*>(&cast), "raycast.png"}, std::pair{&raster, "raster.png"},
-                                   std::pair{&diff, "difference.png"}}) {
+        for (auto [image, name] : {std::pair{&cast, "raycast.png"}, std::pair{&raster, "raster.png"}}) {
+            if (image->width == 0) continue;
             cg::saveImage(*image, (out / name).string());
             std::printf("wrote %s\n", (out / name).c_str());
         }
-        std::printf("%zu triangles, %zu lights, %dx%d: the two pictures differ by more than "
-                    "1/255 in %ld of %d pixels (%.3f%%)\n",
-                    scene.triangles.size(), scene.lights.size(), o.width, o.height, differing,
-                    o.width * o.height, 100.0 * differing / (o.width * o.height));
-        if (flags.study)
-            runStudies(scene, out, flags.quiet);
+        if (castable && rasterable) {
+            long differing = 0;
+            const cg::Image diff = difference(cast, raster, differing);
+            cg::saveImage(diff, (out / "difference.png").string());
+            std::printf("wrote %s\n", (out / "difference.png").c_str());
+            std::printf("%zu triangles, %zu lights, %dx%d: the two pictures differ by more than "
+                        "1/255 in %ld of %d pixels (%.3f%%)\n",
+                        scene.triangles.size(), scene.lights.size(), o.width, o.height,
+                        differing, o.width * o.height, 100.0 * differing / (o.width * o.height));
+        } else {
+            tasks.skip("difference.png", {"15.1", "15.2", "15.3", "15.4", "15.5", "15.6", "15.7",
+                                          "15.8"});
+        }
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
+        if (flags.study) runStudies(scene, out, flags.quiet);
     });
 }

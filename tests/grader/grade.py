@@ -66,6 +66,12 @@ def load_rubric(lab_id, root=ROOT):
             raise RubricError(f"{where}: visibility must be one of {', '.join(VISIBILITIES)}")
         if not t["tests"]:
             raise RubricError(f"{where}: no tests")
+        deps = t.get("depends_on", [])
+        ids = deps if isinstance(deps, list) else [d for v in deps.values() for d in v]
+        known = {u["id"] for u in rubric.get("tasks", [])}
+        for d in ids:
+            if d not in known:
+                raise RubricError(f"{where}: depends_on names {d}, which is no task of the rubric")
     if not rubric.get("tasks"):
         raise RubricError(f"{path}: no tasks")
     rubric["limits"] = dict(DEFAULT_LIMITS, **rubric.get("limits", {}))
@@ -92,6 +98,11 @@ def rubric_problems(rubric, tests):
         for p in t["tests"]:
             if not any(matches(p, n) for n in tests):
                 problems.append(f"rubric entry {t['id']} ({t['title']}): '{p}' matches no test")
+        deps = t.get("depends_on")
+        for p in (deps if isinstance(deps, dict) else {}):
+            if not any(matches(p, n) for n in tests if any(matches(q, n) for q in t["tests"])):
+                problems.append(f"rubric entry {t['id']} ({t['title']}): depends_on's '{p}' "
+                                "matches none of its tests")
     for n in tests:
         owners = [f"{t['id']} ({t['visibility']})" for t in rubric["tasks"]
                   if any(matches(p, n) for p in t["tests"])]
@@ -156,10 +167,6 @@ def signal_name(num):
         return f"signal {num}"
 
 
-GTEST_NOISE = re.compile(r"(Expected equality of these values:|Value of:|Actual:|Expected:|"
-                         r"Which is:|The difference between|Failed$|Failure$|\S+:\d+$)")
-
-
 def gtest_text(text):
     """GoogleTest's JSON writes each UTF-8 byte as its own code point ("§" as "Â§"): undo it."""
     try:
@@ -168,9 +175,72 @@ def gtest_text(text):
         return text
 
 
+def _gtest_parts(message):
+    """Splits one GoogleTest failure message into (what GoogleTest measured, in a few words;
+    the test's own words). GoogleTest puts its description of the assertion first (the
+    "Value of:", "Which is:", "evaluates to" lines) and the test's streamed message after it."""
+    lines = message.splitlines()
+    if lines and re.fullmatch(r"\S+:\d+", lines[0].strip()):
+        lines = lines[1:]  # the file:line the channel puts first
+    summary, i = "", 0
+    if lines and lines[0] == "Expected equality of these values:":
+        i, shown = 1, []
+        while i < len(lines) and lines[i].startswith("  "):
+            expr = lines[i].strip()
+            i += 1
+            if i < len(lines) and lines[i].strip().startswith("Which is:"):
+                expr = lines[i].strip()[len("Which is:"):].strip()
+                i += 1
+            shown.append(expr)
+        summary = " and ".join(shown[:2]) + " differ"
+    elif lines and lines[0].startswith("Value of: "):
+        expr = lines[0][len("Value of: "):]
+        i = 1
+        actual = expected = ""
+        while i < len(lines) and re.match(r"\s*(Actual|Expected|Which is):", lines[i]):
+            key, _, val = lines[i].strip().partition(":")
+            actual = val.strip() if key == "Actual" else actual
+            expected = val.strip() if key == "Expected" else expected
+            i += 1
+        summary = f"{expr} is {actual}" + (f", not {expected}" if expected else "")
+    elif lines and lines[0].startswith("The difference between "):
+        m = re.match(r"The difference between (.*) and (.*) is (.*), which exceeds (.*), where",
+                     lines[0])
+        i, vals = 1, {}
+        while i < len(lines) and " evaluates to " in lines[i]:
+            k, _, v = lines[i].partition(" evaluates to ")
+            vals[k.strip()] = v.strip().rstrip(",.").removesuffix(", and")
+            i += 1
+        if m:
+            a, b, d, t = m.groups()
+            summary = (f"{a} = {vals.get(a, a)} and {b} = {vals.get(b, b)} differ by {d}, more "
+                       f"than {vals.get(t, t)}")
+    elif lines and re.match(r"Expected: .*, actual: ", lines[0]):
+        m = re.match(r"Expected: (.*), actual: (.*)", lines[0])
+        summary, i = f"expected {m.group(1)}, got {m.group(2)}", 1
+    elif lines and lines[0].startswith("Expected: "):
+        summary, i = lines[0][len("Expected: "):], 1
+        while i < len(lines) and re.match(r"\s+(Actual|Which is):", lines[i]):
+            summary += "; " + lines[i].strip().lower()
+            i += 1
+    elif lines and lines[0] in ("Failed", "Failure"):
+        i = 1
+    own = " ".join(" ".join(l.split()) for l in lines[i:] if l.strip())
+    return summary, own
+
+
+def _shorten(text, limit=600):
+    """At a sentence's end, never mid-word: the report and Gradescope can wrap a long line."""
+    if len(text) <= limit:
+        return text
+    cut = max(text.rfind(". ", 0, limit), text.rfind("; ", 0, limit))
+    cut = cut + 1 if cut > limit // 2 else text.rfind(" ", 0, limit)
+    return text[:cut].rstrip() + " ... (the whole message is in the task's log)"
+
+
 def failure_reason(failures, limits):
-    """One line for a person from a test's GoogleTest failure texts: the first failure's own
-    message (the words the test wrote), else gtest's description of it."""
+    """One line for a person from a test's failure texts: the words the test wrote, whole, with
+    what GoogleTest measured where the test's words carry no number of their own."""
     text = "\n".join(failures)
     m = re.search(r"not implemented: [^\n\"]*?\([^)\n]*:\d+\)", text)
     if m:
@@ -179,15 +249,20 @@ def failure_reason(failures, limits):
         return f"ran out of memory (limit {limits['memory_mb']} MB)"
     m = re.search(r'C\+\+ exception with description "(.*?)" thrown', text, re.S)
     if m:
-        return "threw an exception: " + " ".join(m.group(1).split())[:240]
+        return _shorten("threw an exception: " + " ".join(m.group(1).split()))
     if "unknown C++ exception" in text:
         return "threw an exception that is not a std::exception"
-    lines = [l for l in failures[0].splitlines() if l.strip()]
-    own = [l.strip() for l in lines if not l.startswith(" ") and not GTEST_NOISE.match(l.strip())]
-    reason = own[0] if own else " ".join(" ".join(l.split()) for l in lines[1:3])
+    summary, own = _gtest_parts(failures[0])
+    # The test's words, less the task ids and sections they cite: do they carry a number?
+    bare = re.sub(r"Task \d+\.\d+|§[\d.\-]+|(Eq|Figure)\. ?[\d.]+", "", own)
+    if own and summary and not re.search(r"\d", bare):
+        reason = f"{own} (measured: {summary})"
+    else:
+        reason = own or summary or "failed"
+    reason = _shorten(reason)
     if len(failures) > 1:
         reason += f" (and {len(failures) - 1} more failure{'s' if len(failures) > 2 else ''})"
-    return (reason[:400] + "...") if len(reason) > 400 else reason
+    return reason
 
 
 def list_tests(binary, limits=None):
@@ -839,6 +914,36 @@ def run_group(binary, patterns, expected, limits, env, root, log_dir, label, lab
     return "ok", f"ran in {elapsed:.1f} s", results
 
 
+def prerequisites(entry, test):
+    """The tasks `test` (of rubric entry `entry`) relies on: "depends_on" is a list of task ids
+    for every test of the entry, or {test glob: [task ids]} for some of them."""
+    deps = entry.get("depends_on") or []
+    if isinstance(deps, dict):
+        return [d for pat, ids in deps.items() if matches(pat, test) for d in ids]
+    return list(deps)
+
+
+def trace_causes(rubric, report):
+    """A check that fails while a task it relies on fails too says so first: the earlier task
+    is the likelier cause, and the check's own hint may blame code that is right."""
+    failing = {t["id"] for t in report["tasks"]
+               if t["status"] or any(not c["passed"] for c in t["checks"])}
+    for entry, task in zip(rubric["tasks"], report["tasks"]):
+        for c in task["checks"]:
+            if c["passed"]:
+                continue
+            need = []
+            for d in prerequisites(entry, c["test"]):
+                if d in failing and d != task["id"] and d not in need:
+                    need.append(d)
+            if need:
+                tasks = " and ".join(f"Task {d}" for d in need)
+                c["cause"] = need
+                c["reason"] = (f"fails because {tasks}'s checks fail: fix "
+                               f"{'that' if len(need) == 1 else 'those'} first. This check "
+                               f"says: {c['reason']}")
+
+
 def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
     """Grades `lab` (a manifest entry) from `submission` (a folder) or labs/<id>/. Returns
     the report as a dict; writes artifacts under `out`. Never raises for a submission's fault:
@@ -861,6 +966,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
     sandbox = Sandbox()
     report = {"lab": lab["id"], "title": lab["title"], "submission": label, "tasks": [],
               "limits": limits, "started": time.strftime("%Y-%m-%d %H:%M:%S"),
+              "hidden_points": rubric.get("hidden_points", 0),
               "sandbox": "bubblewrap" if sandbox.ok else
               f"none: {sandbox.why}; graded with the process limits alone"}
     scratch = Path(tempfile.mkdtemp(prefix=f"cg-grade-{lab['id']}-"))
@@ -899,6 +1005,9 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
                 scratch)
             task["status"] = detail if status != "ok" else ""
             task["_ok"] = status == "ok"
+            task["log"] = f"logs/{i:02d}-{entry['id']}/stdout.txt"
+            if art.is_dir() and any(art.iterdir()):
+                task["artifacts"] = f"artifacts/{i:02d}-{entry['id']}/"
             for n in names:
                 text = results.get(n, "not run")
                 ok = status == "ok" and n in results and text is None
@@ -930,6 +1039,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
             if ok_run and task["checks"]:
                 passed = sum(c["passed"] for c in task["checks"])
                 task["score"] = round(task["max"] * passed / len(task["checks"]), 2)
+        trace_causes(rubric, report)
     except (GradeError, RubricError) as e:
         for t in report["tasks"]:
             t.pop("_ok", None)
@@ -948,9 +1058,24 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
 
 # ------------------------------------------------------------------------------ reports
 
+def score_context(report):
+    """What the score is out of: the hidden points graded here, or, in the student release
+    (whose rubrics list only the visible entries), those it does not have."""
+    hidden = sum(t["max"] for t in report["tasks"] if t["visibility"] != "visible")
+    elsewhere = report.get("hidden_points", 0)
+    if hidden:
+        return (f"{report['score']:g} / {report['max_score']:g} points, of which "
+                f"{hidden:g} are for hidden checks (other inputs than the visible tests')")
+    if elsewhere:
+        return (f"{report['score']:g} of the {report['max_score']:g} visible points; another "
+                f"{elsewhere:g} points of hidden checks (other inputs) are graded on submission")
+    return f"{report['score']:g} / {report['max_score']:g} points"
+
+
 def text_report(report):
-    lines = [f"{report['lab']}: {report['score']:g} / {report['max_score']:g} points "
-             f"(graded {report['submission']})"]
+    lines = [f"{report['lab']}: {score_context(report)} (graded {report['submission']})"]
+    if not report.get("sandbox", "bubblewrap").startswith("bubblewrap"):
+        lines.append(f"  sandbox: {report['sandbox']}")
     for t in report["tasks"]:
         hidden = "" if t["visibility"] == "visible" else f"  [{t['visibility']}]"
         lines.append(f"  Task {t['id']} {t['title']}: {t['score']:g} / {t['max']:g}{hidden}")
@@ -981,6 +1106,10 @@ def html_report(report):
                        else "") + "</h2>")
         if t["status"]:
             rows.append(f'<p class="status">{e(t["status"])}</p>')
+        if t.get("log"):
+            rows.append(f'<p class="log"><a href="{e(t["log"])}">the tests\' output</a>'
+                        + (f' &middot; <a href="{e(t["artifacts"])}">their pictures</a>'
+                           if t.get("artifacts") else "") + "</p>")
         rows.append("<ul>")
         for c in t["checks"]:
             mark = "&#10003;" if c["passed"] else "&#10007;"
@@ -1008,9 +1137,11 @@ def html_report(report):
             "table.img td,table.img th{padding:2px 6px;font-size:.9em;text-align:left;"
             "color:#222;font-weight:normal}li{margin:.2em 0}</style>"
             f"<h1>{e(report['lab'])}: {e(report['title'])}</h1>"
-            f"<p><b>{report['score']:g} / {report['max_score']:g} points</b> for "
+            f"<p><b>{e(score_context(report))}</b> for "
             f"<code>{e(report['submission'])}</code>, graded {e(report['started'])}. "
-            f"Limits per task: {report['limits']['timeout_s']} s, "
+            + (f"<p class='status'>sandbox: {e(report['sandbox'])}</p>"
+               if not report.get("sandbox", "bubblewrap").startswith("bubblewrap") else "") +
+            f"<p>Limits per task: {report['limits']['timeout_s']} s, "
             f"{report['limits']['memory_mb']} MB of memory, "
             f"{report['limits']['output_mb']} MB of output.</p>" + "\n".join(rows))
 

@@ -1,0 +1,40 @@
+// Which of a lab's tasks are written, so that a driver draws every picture its written tasks
+// make possible and names the rest (common/README.md, "Adding a lab": a picture as early as
+// the lab allows). cg::checkTasks (cg/todo.h) is the all-or-nothing form.
+#pragma once
+#include "cg/todo.h"
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace cg {
+
+class TaskSurvey {
+  public:
+    // Calls every probe (as checkTasks does); prints nothing yet.
+    TaskSurvey(std::string lab, const std::vector<TaskProbe>& tasks);
+
+    // Whether every task named is written.
+    bool written(const std::vector<std::string>& ids) const;
+
+    // For a picture the driver leaves out: "raster.png needs Task 15.5 (edge functions), ...".
+    void skip(const std::string& picture, const std::vector<std::string>& ids);
+
+    // At the end of the run: nothing when every task is written; otherwise the list of tasks
+    // (written or not) and of the pictures left out on stderr, then the first NotImplemented
+    // thrown again (the driver's exit code 2).
+    void finish() const;
+
+  private:
+    struct Task {
+        std::string id, title, status;
+    };
+    std::string lab_;
+    std::vector<Task> tasks_;
+    std::set<std::string> missing_;
+    std::optional<NotImplemented> first_;
+    std::vector<std::string> skipped_;
+};
+
+} // namespace cg
