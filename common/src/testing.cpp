@@ -67,19 +67,19 @@ void expectMatchesReferenceIn(const std::string& refDir, const std::string& name
                {"ref", kitRelative(ref)},
                {"fail_per_channel", t.failPerChannel},
                {"max_fail_fraction", t.maxFailFraction},
-               {"hard_cap", t.hardCap},
-               {"hint", hint}});
+               {"hard_cap", t.hardCap}});
     if (const char* stage = env("CG_REFS_OUT")) {
         const bool hidden = fs::path(refDir).parent_path().filename() == "hidden";
         saveImage(output, (fs::path(stage) / (hidden ? "hidden" : "") / (name + ".png")).string());
         return;
     }
     if (env("CG_DEFER_IMAGES")) {
-        // The grader's run: the picture only; the grader compares it with a reference this
-        // process never sees.
+        // The grader's run: the picture and the hint only; the grader compares the picture
+        // with a reference this process never sees.
         const fs::path dir = fs::path(artifactDir()) / name;
         fs::create_directories(dir);
         saveImage(output, (dir / "output.png").string());
+        std::ofstream((dir / "hint.txt").string()) << hint;
         return;
     }
     if (!fs::exists(ref)) {
@@ -117,8 +117,7 @@ void expectConvergesToIn(const std::string& refDir, const std::string& name,
                {"spp", check.spp},
                {"reference_spp", check.referenceSpp},
                {"tile", check.tileSize},
-               {"z_bound", check.zBound},
-               {"hint", hint}});
+               {"z_bound", check.zBound}});
     if (const char* stage = env("CG_REFS_OUT")) {
         const bool quick = env("CG_REFS_QUICK") != nullptr;
         const bool hidden = fs::path(refDir).parent_path().filename() == "hidden";
@@ -134,10 +133,12 @@ void expectConvergesToIn(const std::string& refDir, const std::string& name,
         return;
     }
     if (env("CG_DEFER_IMAGES")) {
-        // The grader's run: the estimate (mean and variance) only; the grader z-tests it.
+        // The grader's run: the estimate (mean and variance) and the hint only; the grader
+        // z-tests it.
         const fs::path dir = fs::path(artifactDir()) / name;
         fs::create_directories(dir);
         saveEstimate(render(check.spp, check.seed), (dir / "output").string());
+        std::ofstream((dir / "hint.txt").string()) << hint;
         return;
     }
     if (!fs::exists(ref.string() + ".exr") || !fs::exists(ref.string() + ".var.exr")) {

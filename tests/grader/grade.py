@@ -640,8 +640,13 @@ class ImageJudge:
                         repr(c["hard_cap"]), "--diff", d / "diff.png"]
                 if ref.is_file():
                     shutil.copyfile(ref, d / "reference.png")
+            # The hint (the likely mistake, the section to reread) is the test's own words,
+            # as its process wrote them: advice, not a verdict.
+            hint = d / "hint.txt"
+            hint = hint.read_text(encoding="utf-8", errors="replace")[:2000] \
+                if hint.is_file() and not hint.is_symlink() else ""
             rec = {"name": c["image"], "passed": False, "dir": str(d),
-                   "metric": "no picture was written", "hint": c.get("hint", ""),
+                   "metric": "no picture was written", "hint": " ".join(hint.split()),
                    "picture": "z.png" if c["kind"] == "estimate" else "diff.png"}
             records.append(rec)
             self.jobs.append((rec, [str(x) for x in argv] if have else None))
