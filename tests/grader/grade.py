@@ -930,23 +930,34 @@ def prerequisites(entry, test):
 
 def trace_causes(rubric, report):
     """A check that fails while a task it relies on fails too says so first: the earlier task
-    is the likelier cause, and the check's own hint may blame code that is right."""
+    is the likelier cause, and the check's own hint may blame code that is right. It names the
+    tasks that fail on their own (a failing check of theirs that relies on nothing failing),
+    so that a mistake in Task 15.1 is named as the cause everywhere, not each task in between."""
     failing = {t["id"] for t in report["tasks"]
                if t["status"] or any(not c["passed"] for c in t["checks"])}
+    needs = {}
     for entry, task in zip(rubric["tasks"], report["tasks"]):
         for c in task["checks"]:
-            if c["passed"]:
+            if not c["passed"]:
+                need = []
+                for d in prerequisites(entry, c["test"]):
+                    if d in failing and d != task["id"] and d not in need:
+                        need.append(d)
+                needs[id(c)] = need
+    on_their_own = {t["id"] for t in report["tasks"]
+                    if t["status"] or any(not c["passed"] and not needs[id(c)]
+                                          for c in t["checks"])}
+    for task in report["tasks"]:
+        for c in task["checks"]:
+            need = needs.get(id(c)) or []
+            if not need:
                 continue
-            need = []
-            for d in prerequisites(entry, c["test"]):
-                if d in failing and d != task["id"] and d not in need:
-                    need.append(d)
-            if need:
-                tasks = " and ".join(f"Task {d}" for d in need)
-                c["cause"] = need
-                c["reason"] = (f"fails because {tasks}'s checks fail: fix "
-                               f"{'that' if len(need) == 1 else 'those'} first. This check "
-                               f"says: {c['reason']}")
+            need = [d for d in need if d in on_their_own] or need
+            tasks = " and ".join(f"Task {d}" for d in need)
+            c["cause"] = need
+            c["reason"] = (f"fails because {tasks}'s checks fail: fix "
+                           f"{'that' if len(need) == 1 else 'those'} first. This check "
+                           f"says: {c['reason']}")
 
 
 def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
