@@ -252,16 +252,27 @@ def failure_reason(failures, limits):
         return _shorten("threw an exception: " + " ".join(m.group(1).split()))
     if "unknown C++ exception" in text:
         return "threw an exception that is not a std::exception"
-    summary, own = _gtest_parts(failures[0])
-    # The test's words, less the task ids and sections they cite: do they carry a number?
-    bare = re.sub(r"Task \d+\.\d+|§[\d.\-]+|(Eq|Figure)\. ?[\d.]+", "", own)
-    if own and summary and not re.search(r"\d", bare):
-        reason = f"{own} (measured: {summary})"
-    else:
-        reason = own or summary or "failed"
-    reason = _shorten(reason)
-    if len(failures) > 1:
-        reason += f" (and {len(failures) - 1} more failure{'s' if len(failures) > 2 else ''})"
+    # Each distinct message once (a loop's failures differ only in their numbers), the first
+    # with what GoogleTest measured where its words carry no number, up to three of them.
+    said, shown = [], set()
+    for f in failures:
+        summary, own = _gtest_parts(f)
+        key = re.sub(r"[-+.\deE]+", "#", own or summary)
+        if key in shown:
+            continue
+        shown.add(key)
+        # The test's words, less the task ids and sections they cite: do they carry a number?
+        bare = re.sub(r"Task \d+\.\d+|§[\d.\-]+|(Eq|Figure)\. ?[\d.]+", "", own)
+        if own and summary and not said and not re.search(r"\d", bare):
+            said.append(f"{own} (measured: {summary})")
+        else:
+            said.append(own or summary or "failed")
+        if len(said) == 3:
+            break
+    reason = _shorten("; also: ".join(said))
+    rest = len(failures) - 1
+    if rest:
+        reason += f" ({len(failures)} failures in all)"
     return reason
 
 
