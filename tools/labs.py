@@ -124,7 +124,7 @@ def cmd_gallery(args):
     out = BUILD / "gallery"
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
-    cards = []
+    cards, drawn, skipped = [], [], []
     for lab in labs:
         exe = BUILD / "bin" / (lab["id"] + ("-solution" if solution else ""))
         say(f"rendering {lab['id']} ({'solution' if solution else 'your code'})")
@@ -132,12 +132,17 @@ def cmd_gallery(args):
                            capture_output=True, text=True)
         picture = out / lab["id"] / lab["picture"]
         handout = os.path.relpath(ROOT / "handouts" / f"{lab['id']}.md", out)
-        if r.returncode == 0 and picture.exists():
+        if r.returncode in (0, 2) and picture.exists():
+            # Exit code 2 with the picture: a driver draws what the written tasks allow.
             body = (f'<img src="{html.escape(lab["id"])}/{html.escape(lab["picture"])}" '
-                    f'alt="{html.escape(lab["title"])}">')
+                    f'alt="{html.escape(lab["title"])}">' +
+                    ('<p class="missing">some tasks are not written yet</p>'
+                     if r.returncode == 2 else ""))
+            drawn.append(lab["id"])
         else:
             err = (r.stderr.strip().splitlines() or ["no picture"])[-1]
             body = f'<p class="missing">{html.escape(err)}</p>'
+            skipped.append((lab["id"], "tasks not written yet" if r.returncode == 2 else err))
         cards.append(f'<figure>{body}<figcaption><b>{lab["id"]}</b> {html.escape(lab["title"])}'
                      f'<br><a href="{html.escape(handout)}">handout</a></figcaption></figure>')
     (out / "index.html").write_text(
@@ -147,9 +152,12 @@ def cmd_gallery(args):
         ".missing{color:#a00}</style>\n"
         f"<h1>The labs, {'solutions' if solution else 'your code'} on their default scenes</h1>\n"
         + "\n".join(cards) + "\n")
-    say(f"wrote {out / 'index.html'} ({len(cards)} lab{'s' if len(cards) != 1 else ''})")
+    say(f"wrote {out / 'index.html'}: {len(drawn)} of {len(cards)} labs drawn")
     for lab in labs:
-        say(f"  {lab['id']}: {out / lab['id'] / lab['picture']}")
+        if lab["id"] in drawn:
+            say(f"  {lab['id']}: {out / lab['id'] / lab['picture']}")
+    for lab_id, why in skipped:
+        say(f"  {lab_id}: not drawn ({why})")
 
 
 def cmd_test(args):
