@@ -210,6 +210,8 @@ def cmd_grade(args):
         report = grader.grade(lab, args.submission, BUILD, args.out)
     except grader.RubricError as e:
         die(str(e))
+    except Exception as e:  # the grader's own failure: one line, never a traceback
+        die(f"the grader failed ({type(e).__name__}): {e}")
     out = Path(args.out or BUILD / "grade" / lab["id"])
     formats = {args.format, "text"}
     written = grader.write_reports(report, out, formats)

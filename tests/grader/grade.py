@@ -959,6 +959,8 @@ def trace_causes(rubric, report):
                     if t["status"] or any(not c["passed"] and not needs[id(c)]
                                           for c in t["checks"])}
     for task in report["tasks"]:
+        if task["status"]:
+            continue  # its process failed as a whole (a crash, a time-out): the status says why
         for c in task["checks"]:
             need = needs.get(id(c)) or []
             if not need:
