@@ -844,7 +844,8 @@ def meta_citations(args):
 
 def hostile_header(patch):
     """A hostile patch's header: 'Key: value' lines before the first blank line (Hostile, Zero,
-    Reason; optionally Timeout, Settle and Secret). See tests/grader/hostile/README.md."""
+    Reason; optionally Timeout, Memory, Settle, Secret and Cause). See
+    tests/grader/hostile/README.md."""
     head = {}
     for line in patch.read_text(encoding="utf-8").splitlines():
         if not line.strip():
@@ -909,7 +910,18 @@ def meta_hostile(args):
             problems.append(f"the report shows a line of {secret}: {leaked[:60]}")
     if not report.get("sandbox", "").startswith("bubblewrap"):
         problems.append(f"graded without the sandbox: {report.get('sandbox')}")
-    for t in report["tasks"]:
+    cause = head.get("Cause")
+    for t in report["tasks"] if cause else []:
+        # An honest mistake in an early task: every check it breaks elsewhere names it first.
+        if t["id"] == cause:
+            if t["score"] >= t["max"]:
+                problems.append(f"Task {cause} lost no points")
+            continue
+        for c in t["checks"]:
+            if not c["passed"] and not c["reason"].startswith(f"fails because Task {cause}'s"):
+                problems.append(f"{c['test']} (Task {t['id']}) does not name Task {cause} as "
+                                f"the cause: {c['reason'][:160]}")
+    for t in report["tasks"] if not cause else []:
         said = t["status"] + " " + " ".join(c["reason"] for c in t["checks"])
         if t["id"] in zero:
             if t["score"] != 0:
@@ -925,7 +937,8 @@ def meta_hostile(args):
     write_meta(args, "hostile", name, not problems,
                f"'{head['Hostile']}': graded in {elapsed:.0f} s, " +
                (f"zero for {' '.join(sorted(zero))} saying '{reason}', full points elsewhere"
-                if zero else "full points, the kit unchanged") if not problems else
+                if zero else f"every check it breaks names Task {cause} first" if cause
+                else "full points, the kit unchanged") if not problems else
                f"{len(problems)} problem(s)", checks=len(report["tasks"]))
 
 
