@@ -148,7 +148,8 @@ def limit_resources(limits, new_session=True):
         if new_session:
             os.setsid()  # its own process group, so a timeout kills everything it started
         mem = int(limits["memory_mb"]) << 20
-        resource.setrlimit(resource.RLIMIT_AS, (mem, mem))
+        if mem > 0:  # 0: none (CG_GRADER_MEMORY_MB=0, for a sanitizer's build, which maps 20 TB)
+            resource.setrlimit(resource.RLIMIT_AS, (mem, mem))
         out = int(limits["output_mb"]) << 20
         resource.setrlimit(resource.RLIMIT_FSIZE, (out, out))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
@@ -531,7 +532,8 @@ class SubmissionBuild:
             return subprocess.run(cmd, capture_output=True, text=True, cwd=self.scratch,
                                   timeout=limits.get("compile_timeout_s", 120),
                                   preexec_fn=limit_resources(dict(
-                                      limits, memory_mb=max(int(limits["memory_mb"]), 4096),
+                                      limits, memory_mb=max(int(limits["memory_mb"]), 4096)
+                                      if int(limits["memory_mb"]) > 0 else 0,
                                       output_mb=max(int(limits["output_mb"]), 512)),
                                       new_session=False))
         except subprocess.TimeoutExpired:
