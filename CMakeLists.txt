@@ -209,4 +209,6 @@ if(CG_HAVE_SOLUTIONS)
     # short ones instead of after them: begun last, they were the suite's last minute alone.
     set_tests_properties(meta.release PROPERTIES RESOURCE_LOCK xvfb COST 1000)
     set_tests_properties(meta.gradescope PROPERTIES COST 900)
+    # The parsers of untrusted input under libFuzzer (lab 03's model parser is the solution's).
+    include(tests/fuzz/Fuzz.cmake)
 endif()
