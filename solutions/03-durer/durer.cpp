@@ -139,7 +139,12 @@ Model parseModel(std::istream& in, const std::string& fileName) {
         model.edges.emplace_back(int(e[0]), int(e[1]));
     }
     std::istringstream words;
-    if (next(words)) fail("unexpected '" + line + "' after the edge table (wrong nEdges?)");
+    if (next(words)) {
+        // The line's words, one space apart: its own blanks may hold a '\r' (a CRLF file).
+        std::string rest, word;
+        while (words >> word) rest += (rest.empty() ? "" : " ") + word;
+        fail("unexpected '" + rest + "' after the edge table (wrong nEdges?)");
+    }
     return model;
 }
 
