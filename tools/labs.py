@@ -863,6 +863,38 @@ def gradescope_schema_problems(res):
     return p
 
 
+def cmd_fuzz(args):
+    """A long libFuzzer session on one target of tests/fuzz/ (CTest runs each for seconds). Its
+    corpus grows across sessions in build/fuzz/long/TARGET/corpus/; a finding (crash, sanitizer
+    report, uncaught exception, an error of more than one line, a hang) stops the session and
+    is saved in build/fuzz/long/TARGET/findings/, to replay with build/fuzz/fuzz_TARGET FILE."""
+    configure()
+    clang = next((c for c in ("clang++", "clang++-14", "clang++-15", "clang++-16")
+                  if shutil.which(c)), "")
+    fuzz_build = BUILD / "fuzz"
+    generator = "Ninja" if shutil.which("ninja") else ""
+    if run(["cmake", f"-DCLANGXX={clang}", f"-DSOURCE={ROOT / 'tests' / 'fuzz'}",
+            f"-DBINARY={fuzz_build}", f"-DGENERATOR={generator}",
+            f"-DCCACHE={shutil.which('ccache') or ''}",
+            "-P", ROOT / "tests" / "fuzz" / "Build.cmake"]) != 0:
+        die("the fuzz targets did not build (see above)")
+    work = BUILD / "fuzz" / "long" / args.target
+    for d in ("corpus", "findings"):
+        (work / d).mkdir(parents=True, exist_ok=True)
+    say(f"fuzzing {args.target} for {args.minutes:g} min (nice); Ctrl-C stops it")
+    rc = run(["nice", fuzz_build / f"fuzz_{args.target}",
+              f"-max_total_time={round(args.minutes * 60)}",
+              "-timeout=10", "-rss_limit_mb=2048", "-print_final_stats=1",
+              f"-artifact_prefix={work / 'findings'}/", work / "corpus",
+              ROOT / "tests" / "fuzz" / "corpus" / args.target])
+    found = sorted((work / "findings").iterdir())
+    corpus = len(list((work / "corpus").iterdir()))
+    if rc != 0 or found:
+        die(f"{args.target}: {len(found)} finding(s) in {work / 'findings'} (replay one with "
+            f"{fuzz_build / ('fuzz_' + args.target)} FILE); corpus {corpus} inputs")
+    say(f"{args.target}: no finding; the corpus ({work / 'corpus'}) holds {corpus} inputs")
+
+
 # ------------------------------------------------------------------------------------ main
 
 def main():
@@ -904,6 +936,10 @@ def main():
                        "(the solution must pass at each, every mutant must be caught at each)")
     c.add_argument("lab")
     c.add_argument("--seeds", type=int, default=20)
+    fz = sub.add_parser("fuzz", help="instructors: a long libFuzzer session on one parser "
+                        "(tests/fuzz/): tools/labs fuzz scene --minutes 10")
+    fz.add_argument("target", choices=["durer", "scene", "obj", "points"])
+    fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
                                     "gradescope", "compare"])
@@ -929,7 +965,8 @@ def main():
         die(f"'{args.command}' takes no flags after --")
     {"setup": cmd_setup, "build": cmd_build, "run": cmd_run, "gallery": cmd_gallery,
      "test": cmd_test, "refs": cmd_refs, "calibrate": cmd_calibrate, "meta": cmd_meta, "grade": cmd_grade,
-     "compare": cmd_compare, "release": cmd_release, "gradescope": cmd_gradescope}[
+     "compare": cmd_compare, "release": cmd_release, "gradescope": cmd_gradescope,
+     "fuzz": cmd_fuzz}[
         args.command](args)
 
 

@@ -13,17 +13,19 @@ execute_process(COMMAND ${FUZZER} -runs=${RUNS} -max_total_time=${MAX_SECONDS} -
 file(WRITE ${WORK}/log.txt "${out}${log}")
 set(figures "")
 if(log MATCHES "#([0-9]+)[ \t]+DONE +cov: ([0-9]+) ft: ([0-9]+) corp: ([0-9]+)/")
-    set(figures "${CMAKE_MATCH_1} inputs, cov ${CMAKE_MATCH_2}, ft ${CMAKE_MATCH_3}, corpus ${CMAKE_MATCH_4}")
+    set(figures "${CMAKE_MATCH_1} inputs, cov ${CMAKE_MATCH_2}, ft ${CMAKE_MATCH_3}, "
+                "corpus ${CMAKE_MATCH_4}")
+    string(CONCAT figures ${figures})
 endif()
 file(GLOB found ${WORK}/findings/*)
 if(rc EQUAL 0 AND NOT found)
-    file(WRITE ${META}/fuzz.${NAME}.json
-         "{\"check\": \"fuzz\", \"name\": \"${NAME}\", \"ok\": true, \"detail\": \"${figures}\", \"checks\": 1}")
+    file(WRITE ${META}/fuzz.${NAME}.json "{\"check\": \"fuzz\", \"name\": \"${NAME}\", "
+                                         "\"ok\": true, \"detail\": \"${figures}\", \"checks\": 1}")
     message("PASS fuzz ${NAME}: ${figures}, no finding")
 else()
     string(REGEX REPLACE "[\\\\\"]" "'" brief "exit ${rc}, findings: ${found}")
-    file(WRITE ${META}/fuzz.${NAME}.json
-         "{\"check\": \"fuzz\", \"name\": \"${NAME}\", \"ok\": false, \"detail\": \"${brief}\", \"checks\": 1}")
+    file(WRITE ${META}/fuzz.${NAME}.json "{\"check\": \"fuzz\", \"name\": \"${NAME}\", "
+                                         "\"ok\": false, \"detail\": \"${brief}\", \"checks\": 1}")
     string(LENGTH "${log}" n)
     if(n GREATER 6000)
         math(EXPR from "${n} - 6000")
