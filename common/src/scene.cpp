@@ -3,6 +3,7 @@
 #include "cg/error.h"
 #include "json_lines.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,13 +175,30 @@ glm::dmat4 readTransform(const Reader& r, const json& j, const std::string& at) 
 }
 
 // tinyobjloader reads a malformed number ("nan", "1.0x") as 0 without a word, so the number
-// lines are checked first: every field of "v" and "vn" must be a whole, finite number.
-void checkObjNumbers(const std::string& path) {
+// lines are checked first: every field of "v" and "vn" must be a whole, finite number. Only the
+// statements of the OBJ subset that tinyobjloader reads with checks are let through: the others
+// (its extensions "vw", skin weights, and "t", tags) it reads with none, a joint id of 1e21 or a
+// tag count of -1 undefined behaviour or an exception from deep inside it.
+void checkObjLines(const std::string& path) {
+    static const std::set<std::string> known{"v", "vn", "vt", "f", "l", "p", "o", "g", "s",
+                                             "usemtl", "mtllib"};
     std::ifstream in(path);
     std::string line, word;
     for (int n = 1; std::getline(in, line); ++n) {
         std::istringstream s(line);
-        if (!(s >> word) || (word != "v" && word != "vn"))
+        if (!(s >> word) || word[0] == '#')
+            continue;
+        if (!known.count(word)) {
+            std::string list;
+            for (const std::string& k : known)
+                list += (list.empty() ? "" : ", ") + k;
+            std::string shown;
+            for (unsigned char c : word.substr(0, 20))
+                shown += c >= 0x20 && c < 0x7f ? char(c) : '?';
+            throw InputError(path, n, "'" + shown + "' is not an OBJ statement this kit reads (" +
+                                          list + ")");
+        }
+        if (word != "v" && word != "vn")
             continue;
         int count = 0;
         while (s >> word) {
@@ -204,10 +222,13 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
     std::string warn, err;
     if (!std::filesystem::is_regular_file(path))
         throw InputError(path + ": no such mesh file");
-    checkObjNumbers(path);
-    const std::string dir = std::filesystem::path(path).parent_path().string() + "/";
-    if (!tinyobj::LoadObj(&attrib, &shapes, &ignored, &warn, &err, path.c_str(), dir.c_str(),
-                          true)) {
+    checkObjLines(path);
+    // From a stream with no material reader: the kit takes no materials from an OBJ, so its
+    // "mtllib" files are not read at all.
+    std::ifstream in(path);
+    if (!in)
+        throw InputError(path + ": cannot open the mesh file");
+    if (!tinyobj::LoadObj(&attrib, &shapes, &ignored, &warn, &err, &in, nullptr, true)) {
         std::string first = err.substr(0, err.find('\n'));
         throw InputError(path + ": " + (first.empty() ? "not a readable OBJ file" : first));
     }
@@ -221,12 +242,12 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
             bool haveNormals = true;
             for (int k = 0; k < 3; ++k) {
                 const auto& ix = idx[f + k];
-                if (ix.vertex_index < 0 || size_t(3 * ix.vertex_index + 2) >= v.size())
+                if (ix.vertex_index < 0 || 3 * size_t(ix.vertex_index) + 2 >= v.size())
                     throw InputError(path + ": a face refers to a vertex that does not exist");
                 t.p[k] = {v[3 * ix.vertex_index], v[3 * ix.vertex_index + 1],
                           v[3 * ix.vertex_index + 2]};
                 const auto& vn = attrib.normals;
-                if (ix.normal_index >= 0 && size_t(3 * ix.normal_index + 2) < vn.size()) {
+                if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < vn.size()) {
                     t.n[k] = {vn[3 * ix.normal_index], vn[3 * ix.normal_index + 1],
                               vn[3 * ix.normal_index + 2]};
                     const double len = glm::length(t.n[k]);
@@ -271,6 +292,20 @@ Scene loadScene(const std::string& path, const SceneFeatures& features) {
         throw InputError(path, line, "JSON " + (colon == std::string::npos
                                                     ? what
                                                     : what.substr(colon + 2)));
+    } catch (const json::exception& e) {
+        // The reader's other refusal, a number too large for a double ("1e999"), is an
+        // out_of_range that names the number but not its place: the line it first appears on.
+        std::string what = e.what();
+        const size_t bracket = what.find("] ");
+        if (bracket != std::string::npos)
+            what = what.substr(bracket + 2);
+        const size_t open = what.find('\''), close = what.rfind('\'');
+        const size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1))
+                                       : std::string::npos;
+        const int line = at == std::string::npos
+                             ? 1
+                             : 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
+        throw InputError(path, line, "JSON " + what);
     }
     const Reader r(path, text);
     std::set<std::string> keys{"camera", "background", "materials", "meshes"};

@@ -122,6 +122,30 @@ TEST_F(SceneFile, MissingAndMalformedMeshes) {
     EXPECT_EQ(error("").substr(0, 19), "scene.json:1: JSON ");
 }
 
+// Found by fuzzing (tests/fuzz/): a number too large for a double is the JSON reader's
+// out_of_range, not a parse_error, and escaped as an uncaught exception.
+TEST_F(SceneFile, NumberTooLargeNamesItsLine) {
+    const std::string e = error("{\"camera\": {\"position\": [0,0,5],\n\"target\": [0,0,1e999]},"
+                                "\n\"meshes\": [{\"obj\": \"tri.obj\"}]}");
+    EXPECT_EQ(e, "scene.json:2: JSON number overflow parsing '1e999'") << e;
+}
+
+// Found by fuzzing: tinyobjloader reads its extensions "vw" (skin weights) and "t" (tags)
+// without checks (a joint id of 2e21 into an int). The kit's OBJ subset has neither; a
+// material library is never read.
+TEST_F(SceneFile, ObjStatementsOutsideTheKitsSubsetAreErrors) {
+    const std::string head = "{\"camera\": {\"position\": [0,0,5], \"target\": [0,0,0]},\n";
+    write("vw.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 0 2e21 1\nf 1 2 3\n");
+    std::string e = error(head + "\"meshes\": [{\"obj\": \"vw.obj\"}]}");
+    EXPECT_NE(e.find("vw.obj:4: 'vw' is not an OBJ statement this kit reads"), std::string::npos)
+        << e;
+    write("mtl.obj", "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+    EXPECT_EQ(error(head + "\"meshes\": [{\"obj\": \"mtl.obj\"}]}"), "");
+    write("big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1000000000\n");
+    e = error(head + "\"meshes\": [{\"obj\": \"big.obj\"}]}");
+    EXPECT_NE(e.find("big.obj: "), std::string::npos) << e;
+}
+
 TEST_F(SceneFile, MissingSceneFile) {
     try {
         cg::loadScene((dir / "absent.json").string());
