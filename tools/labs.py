@@ -882,7 +882,9 @@ def cmd_fuzz(args):
     for d in ("corpus", "findings"):
         (work / d).mkdir(parents=True, exist_ok=True)
     say(f"fuzzing {args.target} for {args.minutes:g} min (nice); Ctrl-C stops it")
+    dict_file = ROOT / "tests" / "fuzz" / f"{args.target}.dict"
     rc = run(["nice", fuzz_build / f"fuzz_{args.target}",
+              *([f"-dict={dict_file}"] if dict_file.exists() else []),
               f"-max_total_time={round(args.minutes * 60)}",
               "-timeout=10", "-rss_limit_mb=2048", "-print_final_stats=1",
               f"-artifact_prefix={work / 'findings'}/", work / "corpus",

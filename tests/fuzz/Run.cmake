@@ -6,7 +6,12 @@ cmake_minimum_required(VERSION 3.22)
 # message says how to replay it. The figures go to META/fuzz.NAME.json for tools/labs test.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/findings ${META})
-execute_process(COMMAND ${FUZZER} -runs=${RUNS} -max_total_time=${MAX_SECONDS} -seed=1
+# The target's dictionary (tests/fuzz/NAME.dict: its format's keywords), where it has one.
+set(dict "")
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/${NAME}.dict)
+    set(dict -dict=${CMAKE_CURRENT_LIST_DIR}/${NAME}.dict)
+endif()
+execute_process(COMMAND ${FUZZER} ${dict} -runs=${RUNS} -max_total_time=${MAX_SECONDS} -seed=1
                         -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
                         -artifact_prefix=${WORK}/findings/ ${WORK}/corpus ${CORPUS}
                 RESULT_VARIABLE rc ERROR_VARIABLE log OUTPUT_VARIABLE out)
