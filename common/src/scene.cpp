@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -20,13 +21,35 @@ namespace {
 
 using nlohmann::json;
 
+// A message on one line: the control characters that a JSON string may hold escaped ("\n" in
+// a key, a material name or an OBJ path) are written as JSON writes them.
+std::string oneLine(const std::string& message) {
+    std::string out;
+    for (const char c : message) {
+        if (c == '\n')
+            out += "\\n";
+        else if (c == '\r')
+            out += "\\r";
+        else if (c == '\t')
+            out += "\\t";
+        else if ((unsigned char)c < 0x20 || c == 0x7f) {
+            char code[8];
+            std::snprintf(code, sizeof code, "\\u%04x", unsigned((unsigned char)c));
+            out += code;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 // Reads values out of the parsed scene, reporting each problem at its line.
 class Reader {
 public:
     Reader(std::string path, const std::string& text) : path_(std::move(path)), lines_(text) {}
 
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-        throw InputError(path_, lines_.line(pointer), message);
+        throw InputError(path_, lines_.line(pointer), oneLine(message));
     }
 
     void onlyKeys(const json& object, const std::string& at, const std::set<std::string>& known,

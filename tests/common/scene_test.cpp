@@ -146,6 +146,17 @@ TEST_F(SceneFile, ObjStatementsOutsideTheKitsSubsetAreErrors) {
     EXPECT_NE(e.find("big.obj: "), std::string::npos) << e;
 }
 
+// Found with fuzz.scene's one-line check: a key or an OBJ path with an escaped line break ("a\nb") made the error
+// two lines; such characters are shown escaped, as in the JSON.
+TEST_F(SceneFile, ErrorsStayOnOneLine) {
+    const std::string head = "{\"camera\": {\"position\": [0,0,5], \"target\": [0,0,0]},\n";
+    std::string e = error(head + "\"meshes\": [{\"obj\": \"tri.obj\"}], \"x\\ny\": 1}");
+    EXPECT_NE(e.find(": unknown key \"x\\ny\" in the scene"), std::string::npos) << e;
+    e = error(head + "\"meshes\": [{\"obj\": \"a\\r\\nb.obj\"}]}");
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    EXPECT_NE(e.find("a\\r\\nb.obj: no such mesh file"), std::string::npos) << e;
+}
+
 TEST_F(SceneFile, MissingSceneFile) {
     try {
         cg::loadScene((dir / "absent.json").string());
