@@ -146,8 +146,8 @@ TEST_F(SceneFile, ObjStatementsOutsideTheKitsSubsetAreErrors) {
     EXPECT_NE(e.find("big.obj: "), std::string::npos) << e;
 }
 
-// Found with fuzz.scene's one-line check: a key or an OBJ path with an escaped line break ("a\nb") made the error
-// two lines; such characters are shown escaped, as in the JSON.
+// Found with fuzz.scene's one-line check: a key or an OBJ path with an escaped line break
+// ("a\nb") made the error two lines; such characters are shown escaped, as in the JSON.
 TEST_F(SceneFile, ErrorsStayOnOneLine) {
     const std::string head = "{\"camera\": {\"position\": [0,0,5], \"target\": [0,0,0]},\n";
     std::string e = error(head + "\"meshes\": [{\"obj\": \"tri.obj\"}], \"x\\ny\": 1}");
