@@ -10,8 +10,11 @@ add_test(NAME fuzz.build
          COMMAND ${CMAKE_COMMAND} -DCLANGXX=${CG_CLANGXX} -DSOURCE=${CMAKE_SOURCE_DIR}/tests/fuzz
                  -DBINARY=${CG_FUZZ_BUILD} -DGENERATOR=${CMAKE_GENERATOR} -DCCACHE=${CG_CCACHE}
                  -P ${CMAKE_SOURCE_DIR}/tests/fuzz/Build.cmake)
+# Started early (COST), beside the short tests: a cold build is most of the fuzz tests' time.
+# One CTest slot, though it compiles two files at a time: a test that asks for two waits for a
+# moment when both are free, which in a full run comes only at the end.
 set_tests_properties(fuzz.build PROPERTIES LABELS "fuzz;meta" FIXTURES_SETUP cg_fuzz
-                     TIMEOUT 600 PROCESSORS 2 COST 800)
+                     TIMEOUT 600 COST 800)
 # Inputs per target: a few seconds each on two cores (their rates differ twentyfold: the
 # scene and OBJ targets write each input to a file); the time cap only guards a slow machine.
 set(CG_FUZZ_RUNS durer=20000 points=30000 obj=6000 scene=6000)
