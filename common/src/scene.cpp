@@ -236,6 +236,51 @@ void checkObjLines(const std::string& path) {
     }
 }
 
+// v / |v|; when |v| overflows (1e200: its square does) or underflows (1e-200), v is scaled by
+// its largest component first. Zero (or not finite) gives zero.
+glm::dvec3 unitOrZero(glm::dvec3 v) {
+    const double len = glm::length(v);
+    if (std::isfinite(len) && len > 1e-150)
+        return v / len;
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > 0.0) || !std::isfinite(m))
+        return glm::dvec3(0.0);
+    v /= m;
+    return v / glm::length(v);
+}
+
+// The unit normal of a face (zero if it is degenerate). A triangle at 1e308 has edges that
+// overflow and one at 1e155 a cross product that does: its vertices are then scaled to at most
+// 1 first.
+glm::dvec3 faceNormal(const glm::dvec3 (&p)[3]) {
+    const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    if (std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z))
+        return unitOrZero(n);
+    double m = 0.0;
+    for (const glm::dvec3& q : p)
+        m = std::max({m, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    return unitOrZero(glm::cross(p[1] / m - p[0] / m, p[2] / m - p[0] / m));
+}
+
+// A matrix that takes normals to normals under m: its inverse transpose, or, where that
+// overflows (a scale of 1e300 has a determinant of 1e900), the same up to a positive factor:
+// the cofactor matrix of m scaled to at most 1.
+glm::dmat3 normalMatrix(const glm::dmat3& m) {
+    const glm::dmat3 it = glm::transpose(glm::inverse(m));
+    bool finite = true;
+    double s = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+            finite = finite && std::isfinite(it[c][r]);
+            s = std::max(s, std::abs(m[c][r]));
+        }
+    if (finite)
+        return it;
+    const glm::dmat3 a = m / s;
+    const glm::dmat3 cof(glm::cross(a[1], a[2]), glm::cross(a[2], a[0]), glm::cross(a[0], a[1]));
+    return glm::dot(a[0], cof[0]) < 0.0 ? -cof : cof; // the determinant's sign
+}
+
 } // namespace
 
 std::vector<Triangle> loadObj(const std::string& path, int material) {
@@ -273,20 +318,18 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
                 if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < vn.size()) {
                     t.n[k] = {vn[3 * ix.normal_index], vn[3 * ix.normal_index + 1],
                               vn[3 * ix.normal_index + 2]};
-                    const double len = glm::length(t.n[k]);
-                    if (!(len > 0.0))
+                    t.n[k] = unitOrZero(t.n[k]);
+                    if (t.n[k] == glm::dvec3(0.0))
                         throw InputError(path + ": a face uses a zero normal (vn 0 0 0)");
-                    t.n[k] /= len;
                 } else {
                     haveNormals = false;
                 }
             }
             if (!haveNormals) {
                 // Face normal; a degenerate triangle keeps a zero normal (it is never hit).
-                const glm::dvec3 n = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-                const double len = glm::length(n);
+                const glm::dvec3 n = faceNormal(t.p);
                 for (auto& nk : t.n)
-                    nk = len > 0.0 ? n / len : glm::dvec3(0.0);
+                    nk = n;
             }
             out.push_back(t);
         }
@@ -375,7 +418,7 @@ Scene loadScene(const std::string& path, const SceneFeatures& features) {
             material = it->second;
         }
         const glm::dmat4 xf = readTransform(r, m, at);
-        const glm::dmat3 normalXf = glm::transpose(glm::inverse(glm::dmat3(xf)));
+        const glm::dmat3 normalXf = normalMatrix(glm::dmat3(xf));
         const std::string objPath = (dir / r.string(m["obj"], at + "/obj")).string();
         std::vector<Triangle> tris;
         try {
@@ -386,8 +429,7 @@ Scene loadScene(const std::string& path, const SceneFeatures& features) {
         for (Triangle& t : tris) {
             for (int k = 0; k < 3; ++k) {
                 t.p[k] = glm::dvec3(xf * glm::dvec4(t.p[k], 1.0));
-                const glm::dvec3 n = normalXf * t.n[k];
-                t.n[k] = glm::length(n) > 0.0 ? glm::normalize(n) : n;
+                t.n[k] = unitOrZero(normalXf * t.n[k]);
             }
             scene.triangles.push_back(t);
         }

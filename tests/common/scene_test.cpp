@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 namespace {
@@ -155,6 +156,22 @@ TEST_F(SceneFile, ErrorsStayOnOneLine) {
     e = error(head + "\"meshes\": [{\"obj\": \"a\\r\\nb.obj\"}]}");
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
     EXPECT_NE(e.find("a\\r\\nb.obj: no such mesh file"), std::string::npos) << e;
+}
+
+// Found by fuzzing: the face normal of a triangle at 1e308 (its edges overflow) and the normals
+// under a scale of 1e300 (its determinant overflows) were NaN; they are unit.
+TEST_F(SceneFile, NormalsStayUnitAtTheEdgesOfTheRange) {
+    const std::string obj = write("far.obj", "v 1e308 0 0\nv -1e308 0 0\nv 0 1e308 0\nf 1 2 3\n"
+                                             "vn 1e308 1e308 0\nf 1//1 2//1 3//1\n");
+    for (const cg::Triangle& t : cg::loadObj(obj))
+        for (const glm::dvec3& n : t.n)
+            EXPECT_NEAR(glm::length(n), 1.0, 1e-12) << n.x << " " << n.y << " " << n.z;
+    const std::string path = write("scene.json", "{\"camera\": {\"position\": [0,0,5], "
+                                                 "\"target\": [0,0,0]}, \"meshes\": [{\"obj\": "
+                                                 "\"tri.obj\", \"scale\": 1e300}]}");
+    for (const cg::Triangle& t : cg::loadScene(path).triangles)
+        for (const glm::dvec3& n : t.n)
+            EXPECT_NEAR(glm::length(n), 1.0, 1e-12) << n.x << " " << n.y << " " << n.z;
 }
 
 TEST_F(SceneFile, MissingSceneFile) {

@@ -1,11 +1,14 @@
 // The framework's scene loader (cg::loadScene, common/src/scene.cpp) on arbitrary bytes, with
 // every feature a lab may allow (orthographic cameras, point lights, glossy and emissive
-// materials): a scene, or a cg::InputError naming the file and line. The input is written to
+// materials): a scene whose normals are unit (or zero, for a degenerate triangle), or a
+// cg::InputError naming the file and line. The input is written to
 // scene.json in a scratch folder that also holds the meshes the seeds name (tri.obj, cube.obj).
 #include "cg/scene.h"
 #include "fuzz.h"
 
+#include <cmath>
 #include <cstring>
+#include <glm/geometric.hpp>
 
 namespace {
 
@@ -33,9 +36,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const cg::Scene s = cg::loadScene(path, all);
         cg_fuzz::check(!s.triangles.empty(), "a scene without triangles, and no error");
         cg_fuzz::check(*cg::cameraProblem(s.camera) == '\0', "a camera that cannot see");
-        for (const cg::Triangle& t : s.triangles)
+        for (const cg::Triangle& t : s.triangles) {
             cg_fuzz::check(t.material >= 0 && size_t(t.material) < s.materials.size(),
                            "a triangle's material does not exist");
+            for (const glm::dvec3& n : t.n) {
+                const double len = glm::length(n);
+                cg_fuzz::check(len == 0.0 || std::abs(len - 1.0) < 1e-6,
+                               "a normal that is neither unit nor zero (or not finite)");
+            }
+        }
     } catch (const cg::InputError& e) {
         cg_fuzz::checkRefusal(e, path);
     }
