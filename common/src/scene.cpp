@@ -202,7 +202,12 @@ glm::dmat4 readTransform(const Reader& r, const json& j, const std::string& at) 
 // statements of the OBJ subset that tinyobjloader reads with checks are let through: the others
 // (its extensions "vw", skin weights, and "t", tags) it reads with none, a joint id of 1e21 or a
 // tag count of -1 undefined behaviour or an exception from deep inside it.
-void checkObjLines(const std::string& path) {
+struct ObjNumberLines {
+    std::vector<int> v, vn; // the line of each "v" and of each "vn", in order
+};
+
+ObjNumberLines checkObjLines(const std::string& path) {
+    ObjNumberLines at;
     static const std::set<std::string> known{"v", "vn", "vt", "f", "l", "p", "o", "g", "s",
                                              "usemtl", "mtllib"};
     std::ifstream in(path);
@@ -223,6 +228,7 @@ void checkObjLines(const std::string& path) {
         }
         if (word != "v" && word != "vn")
             continue;
+        (word == "v" ? at.v : at.vn).push_back(n);
         int count = 0;
         while (s >> word) {
             char* end = nullptr;
@@ -233,6 +239,24 @@ void checkObjLines(const std::string& path) {
         }
         if (count < 3)
             throw InputError(path, n, "expected 3 numbers (x y z), found " + std::to_string(count));
+    }
+    return at;
+}
+
+// tinyobjloader parses numbers its own way, and reads some that strtod finds finite as not
+// finite ("0e803": 0 times 10^803, nan): the values it read are checked too, each "v" or "vn"
+// named by its line where the counts agree.
+void checkObjValues(const std::string& path, const std::vector<tinyobj::real_t>& values,
+                    const std::vector<int>& lines, const char* what) {
+    for (size_t i = 0; i < values.size(); ++i) {
+        if (std::isfinite(values[i]))
+            continue;
+        const std::string m = std::string("tinyobjloader reads a number of this ") + what +
+                              " as " + (std::isnan(values[i]) ? "nan" : "infinite") +
+                              " (an exponent out of range?)";
+        if (values.size() == 3 * lines.size())
+            throw InputError(path, lines[i / 3], m);
+        throw InputError(path + ": " + m);
     }
 }
 
@@ -290,7 +314,7 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
     std::string warn, err;
     if (!std::filesystem::is_regular_file(path))
         throw InputError(path + ": no such mesh file");
-    checkObjLines(path);
+    const ObjNumberLines lines = checkObjLines(path);
     // From a stream with no material reader: the kit takes no materials from an OBJ, so its
     // "mtllib" files are not read at all.
     std::ifstream in(path);
@@ -300,6 +324,8 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
         std::string first = err.substr(0, err.find('\n'));
         throw InputError(path + ": " + (first.empty() ? "not a readable OBJ file" : first));
     }
+    checkObjValues(path, attrib.vertices, lines.v, "vertex");
+    checkObjValues(path, attrib.normals, lines.vn, "normal");
     const auto& v = attrib.vertices;
     std::vector<Triangle> out;
     for (const auto& shape : shapes) {

@@ -174,6 +174,21 @@ TEST_F(SceneFile, NormalsStayUnitAtTheEdgesOfTheRange) {
             EXPECT_NEAR(glm::length(n), 1.0, 1e-12) << n.x << " " << n.y << " " << n.z;
 }
 
+// Found by fuzzing: "0e803" is 0 to strtod but nan to tinyobjloader, whose values are what
+// the kit uses: they are checked too.
+TEST_F(SceneFile, NumbersTinyobjloaderReadsAsNotFiniteAreErrors) {
+    const std::string obj = write("e.obj", "v 0 0 0\nv 1 0 0\nv 0e803 1 0\nf 1 2 3\n");
+    try {
+        cg::loadObj(obj);
+        FAIL() << "no error";
+    } catch (const cg::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("e.obj:3: tinyobjloader reads a number of this "
+                                             "vertex as nan"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST_F(SceneFile, MissingSceneFile) {
     try {
         cg::loadScene((dir / "absent.json").string());
