@@ -210,9 +210,25 @@ ObjNumberLines checkObjLines(const std::string& path) {
     ObjNumberLines at;
     static const std::set<std::string> known{"v", "vn", "vt", "f", "l", "p", "o", "g", "s",
                                              "usemtl", "mtllib"};
-    std::ifstream in(path);
+    std::ifstream in(path, std::ios::binary);
     std::string line, word;
-    for (int n = 1; std::getline(in, line); ++n) {
+    // Lines end as tinyobjloader ends them: at "\n", "\r\n" or a lone "\r" (so a "vw" after a
+    // '\r' in a comment is a line of its own here too).
+    auto next = [&in, &line] {
+        line.clear();
+        for (int c; (c = in.get()) != EOF;) {
+            if (c == '\n')
+                return true;
+            if (c == '\r') {
+                if (in.peek() == '\n')
+                    in.get();
+                return true;
+            }
+            line += char(c);
+        }
+        return !line.empty();
+    };
+    for (int n = 1; next(); ++n) {
         std::istringstream s(line);
         if (!(s >> word) || word[0] == '#')
             continue;

@@ -132,14 +132,17 @@ TEST_F(SceneFile, NumberTooLargeNamesItsLine) {
 }
 
 // Found by fuzzing: tinyobjloader reads its extensions "vw" (skin weights) and "t" (tags)
-// without checks (a joint id of 2e21 into an int). The kit's OBJ subset has neither; a
-// material library is never read.
+// without checks (a joint id of 2e21 into an int). The kit's OBJ subset has neither; its lines
+// end where tinyobjloader's do (a lone '\r' too); a material library is never read.
 TEST_F(SceneFile, ObjStatementsOutsideTheKitsSubsetAreErrors) {
     const std::string head = "{\"camera\": {\"position\": [0,0,5], \"target\": [0,0,0]},\n";
     write("vw.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 0 2e21 1\nf 1 2 3\n");
     std::string e = error(head + "\"meshes\": [{\"obj\": \"vw.obj\"}]}");
     EXPECT_NE(e.find("vw.obj:4: 'vw' is not an OBJ statement this kit reads"), std::string::npos)
         << e;
+    write("cr.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n# a comment\rvw 0 2e21 1\nf 1 2 3\n");
+    e = error(head + "\"meshes\": [{\"obj\": \"cr.obj\"}]}");
+    EXPECT_NE(e.find("cr.obj:5: 'vw' is not an OBJ statement"), std::string::npos) << e;
     write("mtl.obj", "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
     EXPECT_EQ(error(head + "\"meshes\": [{\"obj\": \"mtl.obj\"}]}"), "");
     write("big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1000000000\n");
