@@ -3,7 +3,9 @@
 #include "cg/error.h"
 #include "json_lines.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -19,13 +21,35 @@ namespace {
 
 using nlohmann::json;
 
+// A message on one line: the control characters that a JSON string may hold escaped ("\n" in
+// a key, a material name or an OBJ path) are written as JSON writes them.
+std::string oneLine(const std::string& message) {
+    std::string out;
+    for (const char c : message) {
+        if (c == '\n')
+            out += "\\n";
+        else if (c == '\r')
+            out += "\\r";
+        else if (c == '\t')
+            out += "\\t";
+        else if ((unsigned char)c < 0x20 || c == 0x7f) {
+            char code[8];
+            std::snprintf(code, sizeof code, "\\u%04x", unsigned((unsigned char)c));
+            out += code;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 // Reads values out of the parsed scene, reporting each problem at its line.
 class Reader {
 public:
     Reader(std::string path, const std::string& text) : path_(std::move(path)), lines_(text) {}
 
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-        throw InputError(path_, lines_.line(pointer), message);
+        throw InputError(path_, lines_.line(pointer), oneLine(message));
     }
 
     void onlyKeys(const json& object, const std::string& at, const std::set<std::string>& known,
@@ -174,14 +198,53 @@ glm::dmat4 readTransform(const Reader& r, const json& j, const std::string& at) 
 }
 
 // tinyobjloader reads a malformed number ("nan", "1.0x") as 0 without a word, so the number
-// lines are checked first: every field of "v" and "vn" must be a whole, finite number.
-void checkObjNumbers(const std::string& path) {
-    std::ifstream in(path);
+// lines are checked first: every field of "v" and "vn" must be a whole, finite number. Only the
+// statements of the OBJ subset that tinyobjloader reads with checks are let through: the others
+// (its extensions "vw", skin weights, and "t", tags) it reads with none, a joint id of 1e21 or a
+// tag count of -1 undefined behaviour or an exception from deep inside it.
+struct ObjNumberLines {
+    std::vector<int> v, vn; // the line of each "v" and of each "vn", in order
+};
+
+ObjNumberLines checkObjLines(const std::string& path) {
+    ObjNumberLines at;
+    static const std::set<std::string> known{"v", "vn", "vt", "f", "l", "p", "o", "g", "s",
+                                             "usemtl", "mtllib"};
+    std::ifstream in(path, std::ios::binary);
     std::string line, word;
-    for (int n = 1; std::getline(in, line); ++n) {
+    // Lines end as tinyobjloader ends them: at "\n", "\r\n" or a lone "\r" (so a "vw" after a
+    // '\r' in a comment is a line of its own here too).
+    auto next = [&in, &line] {
+        line.clear();
+        for (int c; (c = in.get()) != EOF;) {
+            if (c == '\n')
+                return true;
+            if (c == '\r') {
+                if (in.peek() == '\n')
+                    in.get();
+                return true;
+            }
+            line += char(c);
+        }
+        return !line.empty();
+    };
+    for (int n = 1; next(); ++n) {
         std::istringstream s(line);
-        if (!(s >> word) || (word != "v" && word != "vn"))
+        if (!(s >> word) || word[0] == '#')
             continue;
+        if (!known.count(word)) {
+            std::string list;
+            for (const std::string& k : known)
+                list += (list.empty() ? "" : ", ") + k;
+            std::string shown;
+            for (unsigned char c : word.substr(0, 20))
+                shown += c >= 0x20 && c < 0x7f ? char(c) : '?';
+            throw InputError(path, n, "'" + shown + "' is not an OBJ statement this kit reads (" +
+                                          list + ")");
+        }
+        if (word != "v" && word != "vn")
+            continue;
+        (word == "v" ? at.v : at.vn).push_back(n);
         int count = 0;
         while (s >> word) {
             char* end = nullptr;
@@ -193,6 +256,69 @@ void checkObjNumbers(const std::string& path) {
         if (count < 3)
             throw InputError(path, n, "expected 3 numbers (x y z), found " + std::to_string(count));
     }
+    return at;
+}
+
+// tinyobjloader parses numbers its own way, and reads some that strtod finds finite as not
+// finite ("0e803": 0 times 10^803, nan): the values it read are checked too, each "v" or "vn"
+// named by its line where the counts agree.
+void checkObjValues(const std::string& path, const std::vector<tinyobj::real_t>& values,
+                    const std::vector<int>& lines, const char* what) {
+    for (size_t i = 0; i < values.size(); ++i) {
+        if (std::isfinite(values[i]))
+            continue;
+        const std::string m = std::string("tinyobjloader reads a number of this ") + what +
+                              " as " + (std::isnan(values[i]) ? "nan" : "infinite") +
+                              " (an exponent out of range?)";
+        if (values.size() == 3 * lines.size())
+            throw InputError(path, lines[i / 3], m);
+        throw InputError(path + ": " + m);
+    }
+}
+
+// v / |v|; when |v| overflows (1e200: its square does) or underflows (1e-200), v is scaled by
+// its largest component first. Zero (or not finite) gives zero.
+glm::dvec3 unitOrZero(glm::dvec3 v) {
+    const double len = glm::length(v);
+    if (std::isfinite(len) && len > 1e-150)
+        return v / len;
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > 0.0) || !std::isfinite(m))
+        return glm::dvec3(0.0);
+    v /= m;
+    return v / glm::length(v);
+}
+
+// The unit normal of a face (zero if it is degenerate). A triangle at 1e308 has edges that
+// overflow and one at 1e155 a cross product that does: its vertices are then scaled to at most
+// 1 first.
+glm::dvec3 faceNormal(const glm::dvec3 (&p)[3]) {
+    const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    if (std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z))
+        return unitOrZero(n);
+    double m = 0.0;
+    for (const glm::dvec3& q : p)
+        m = std::max({m, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    return unitOrZero(glm::cross(p[1] / m - p[0] / m, p[2] / m - p[0] / m));
+}
+
+// A matrix that takes normals to normals under m: its inverse transpose, or, where that
+// overflows (a scale of 1e300 has a determinant of 1e900), the same up to a positive factor:
+// the cofactor matrix of m scaled to at most 1.
+glm::dmat3 normalMatrix(const glm::dmat3& m) {
+    const glm::dmat3 it = glm::transpose(glm::inverse(m));
+    bool finite = true;
+    double s = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+            finite = finite && std::isfinite(it[c][r]);
+            s = std::max(s, std::abs(m[c][r]));
+        }
+    if (finite)
+        return it;
+    const glm::dmat3 a = m / s;
+    const glm::dmat3 cof(glm::cross(a[1], a[2]), glm::cross(a[2], a[0]), glm::cross(a[0], a[1]));
+    return glm::dot(a[0], cof[0]) < 0.0 ? -cof : cof; // the determinant's sign
 }
 
 } // namespace
@@ -204,13 +330,18 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
     std::string warn, err;
     if (!std::filesystem::is_regular_file(path))
         throw InputError(path + ": no such mesh file");
-    checkObjNumbers(path);
-    const std::string dir = std::filesystem::path(path).parent_path().string() + "/";
-    if (!tinyobj::LoadObj(&attrib, &shapes, &ignored, &warn, &err, path.c_str(), dir.c_str(),
-                          true)) {
+    const ObjNumberLines lines = checkObjLines(path);
+    // From a stream with no material reader: the kit takes no materials from an OBJ, so its
+    // "mtllib" files are not read at all.
+    std::ifstream in(path);
+    if (!in)
+        throw InputError(path + ": cannot open the mesh file");
+    if (!tinyobj::LoadObj(&attrib, &shapes, &ignored, &warn, &err, &in, nullptr, true)) {
         std::string first = err.substr(0, err.find('\n'));
         throw InputError(path + ": " + (first.empty() ? "not a readable OBJ file" : first));
     }
+    checkObjValues(path, attrib.vertices, lines.v, "vertex");
+    checkObjValues(path, attrib.normals, lines.vn, "normal");
     const auto& v = attrib.vertices;
     std::vector<Triangle> out;
     for (const auto& shape : shapes) {
@@ -221,28 +352,26 @@ std::vector<Triangle> loadObj(const std::string& path, int material) {
             bool haveNormals = true;
             for (int k = 0; k < 3; ++k) {
                 const auto& ix = idx[f + k];
-                if (ix.vertex_index < 0 || size_t(3 * ix.vertex_index + 2) >= v.size())
+                if (ix.vertex_index < 0 || 3 * size_t(ix.vertex_index) + 2 >= v.size())
                     throw InputError(path + ": a face refers to a vertex that does not exist");
                 t.p[k] = {v[3 * ix.vertex_index], v[3 * ix.vertex_index + 1],
                           v[3 * ix.vertex_index + 2]};
                 const auto& vn = attrib.normals;
-                if (ix.normal_index >= 0 && size_t(3 * ix.normal_index + 2) < vn.size()) {
+                if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < vn.size()) {
                     t.n[k] = {vn[3 * ix.normal_index], vn[3 * ix.normal_index + 1],
                               vn[3 * ix.normal_index + 2]};
-                    const double len = glm::length(t.n[k]);
-                    if (!(len > 0.0))
+                    t.n[k] = unitOrZero(t.n[k]);
+                    if (t.n[k] == glm::dvec3(0.0))
                         throw InputError(path + ": a face uses a zero normal (vn 0 0 0)");
-                    t.n[k] /= len;
                 } else {
                     haveNormals = false;
                 }
             }
             if (!haveNormals) {
                 // Face normal; a degenerate triangle keeps a zero normal (it is never hit).
-                const glm::dvec3 n = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-                const double len = glm::length(n);
+                const glm::dvec3 n = faceNormal(t.p);
                 for (auto& nk : t.n)
-                    nk = len > 0.0 ? n / len : glm::dvec3(0.0);
+                    nk = n;
             }
             out.push_back(t);
         }
@@ -271,6 +400,20 @@ Scene loadScene(const std::string& path, const SceneFeatures& features) {
         throw InputError(path, line, "JSON " + (colon == std::string::npos
                                                     ? what
                                                     : what.substr(colon + 2)));
+    } catch (const json::exception& e) {
+        // The reader's other refusal, a number too large for a double ("1e999"), is an
+        // out_of_range that names the number but not its place: the line it first appears on.
+        std::string what = e.what();
+        const size_t bracket = what.find("] ");
+        if (bracket != std::string::npos)
+            what = what.substr(bracket + 2);
+        const size_t open = what.find('\''), close = what.rfind('\'');
+        const size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1))
+                                       : std::string::npos;
+        const int line = at == std::string::npos
+                             ? 1
+                             : 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
+        throw InputError(path, line, "JSON " + what);
     }
     const Reader r(path, text);
     std::set<std::string> keys{"camera", "background", "materials", "meshes"};
@@ -317,7 +460,7 @@ Scene loadScene(const std::string& path, const SceneFeatures& features) {
             material = it->second;
         }
         const glm::dmat4 xf = readTransform(r, m, at);
-        const glm::dmat3 normalXf = glm::transpose(glm::inverse(glm::dmat3(xf)));
+        const glm::dmat3 normalXf = normalMatrix(glm::dmat3(xf));
         const std::string objPath = (dir / r.string(m["obj"], at + "/obj")).string();
         std::vector<Triangle> tris;
         try {
@@ -328,8 +471,7 @@ Scene loadScene(const std::string& path, const SceneFeatures& features) {
         for (Triangle& t : tris) {
             for (int k = 0; k < 3; ++k) {
                 t.p[k] = glm::dvec3(xf * glm::dvec4(t.p[k], 1.0));
-                const glm::dvec3 n = normalXf * t.n[k];
-                t.n[k] = glm::length(n) > 0.0 ? glm::normalize(n) : n;
+                t.n[k] = unitOrZero(normalXf * t.n[k]);
             }
             scene.triangles.push_back(t);
         }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 namespace {
@@ -120,6 +121,75 @@ TEST_F(SceneFile, MissingAndMalformedMeshes) {
     e = error(head + "\"meshes\": [{\"obj\": \"bad.obj\"}]}");
     EXPECT_NE(e.find("bad.obj: "), std::string::npos) << e;
     EXPECT_EQ(error("").substr(0, 19), "scene.json:1: JSON ");
+}
+
+// Found by fuzzing (tests/fuzz/): a number too large for a double is the JSON reader's
+// out_of_range, not a parse_error, and escaped as an uncaught exception.
+TEST_F(SceneFile, NumberTooLargeNamesItsLine) {
+    const std::string e = error("{\"camera\": {\"position\": [0,0,5],\n\"target\": [0,0,1e999]},"
+                                "\n\"meshes\": [{\"obj\": \"tri.obj\"}]}");
+    EXPECT_EQ(e, "scene.json:2: JSON number overflow parsing '1e999'") << e;
+}
+
+// Found by fuzzing: tinyobjloader reads its extensions "vw" (skin weights) and "t" (tags)
+// without checks (a joint id of 2e21 into an int). The kit's OBJ subset has neither; its lines
+// end where tinyobjloader's do (a lone '\r' too); a material library is never read.
+TEST_F(SceneFile, ObjStatementsOutsideTheKitsSubsetAreErrors) {
+    const std::string head = "{\"camera\": {\"position\": [0,0,5], \"target\": [0,0,0]},\n";
+    write("vw.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 0 2e21 1\nf 1 2 3\n");
+    std::string e = error(head + "\"meshes\": [{\"obj\": \"vw.obj\"}]}");
+    EXPECT_NE(e.find("vw.obj:4: 'vw' is not an OBJ statement this kit reads"), std::string::npos)
+        << e;
+    write("cr.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n# a comment\rvw 0 2e21 1\nf 1 2 3\n");
+    e = error(head + "\"meshes\": [{\"obj\": \"cr.obj\"}]}");
+    EXPECT_NE(e.find("cr.obj:5: 'vw' is not an OBJ statement"), std::string::npos) << e;
+    write("mtl.obj", "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+    EXPECT_EQ(error(head + "\"meshes\": [{\"obj\": \"mtl.obj\"}]}"), "");
+    write("big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1000000000\n");
+    e = error(head + "\"meshes\": [{\"obj\": \"big.obj\"}]}");
+    EXPECT_NE(e.find("big.obj: "), std::string::npos) << e;
+}
+
+// Found with fuzz.scene's one-line check: a key or an OBJ path with an escaped line break
+// ("a\nb") made the error two lines; such characters are shown escaped, as in the JSON.
+TEST_F(SceneFile, ErrorsStayOnOneLine) {
+    const std::string head = "{\"camera\": {\"position\": [0,0,5], \"target\": [0,0,0]},\n";
+    std::string e = error(head + "\"meshes\": [{\"obj\": \"tri.obj\"}], \"x\\ny\": 1}");
+    EXPECT_NE(e.find(": unknown key \"x\\ny\" in the scene"), std::string::npos) << e;
+    e = error(head + "\"meshes\": [{\"obj\": \"a\\r\\nb.obj\"}]}");
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    EXPECT_NE(e.find("a\\r\\nb.obj: no such mesh file"), std::string::npos) << e;
+}
+
+// Found by fuzzing: the face normal of a triangle at 1e308 (its edges overflow) and the normals
+// under a scale of 1e300 (its determinant overflows) were NaN; they are unit.
+TEST_F(SceneFile, NormalsStayUnitAtTheEdgesOfTheRange) {
+    const std::string obj = write("far.obj", "v 1e308 0 0\nv -1e308 0 0\nv 0 1e308 0\nf 1 2 3\n"
+                                             "vn 1e308 1e308 0\nf 1//1 2//1 3//1\n");
+    for (const cg::Triangle& t : cg::loadObj(obj))
+        for (const glm::dvec3& n : t.n)
+            EXPECT_NEAR(glm::length(n), 1.0, 1e-12) << n.x << " " << n.y << " " << n.z;
+    const std::string path = write("scene.json", "{\"camera\": {\"position\": [0,0,5], "
+                                                 "\"target\": [0,0,0]}, \"meshes\": [{\"obj\": "
+                                                 "\"tri.obj\", \"scale\": 1e300}]}");
+    for (const cg::Triangle& t : cg::loadScene(path).triangles)
+        for (const glm::dvec3& n : t.n)
+            EXPECT_NEAR(glm::length(n), 1.0, 1e-12) << n.x << " " << n.y << " " << n.z;
+}
+
+// Found by fuzzing: "0e803" is 0 to strtod but nan to tinyobjloader, whose values are what
+// the kit uses: they are checked too.
+TEST_F(SceneFile, NumbersTinyobjloaderReadsAsNotFiniteAreErrors) {
+    const std::string obj = write("e.obj", "v 0 0 0\nv 1 0 0\nv 0e803 1 0\nf 1 2 3\n");
+    try {
+        cg::loadObj(obj);
+        FAIL() << "no error";
+    } catch (const cg::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("e.obj:3: tinyobjloader reads a number of this "
+                                             "vertex as nan"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST_F(SceneFile, MissingSceneFile) {
