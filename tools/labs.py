@@ -236,7 +236,7 @@ def cmd_compare(args):
 
 
 INSTRUCTOR_ONLY = (re.compile(r"^solutions/"), re.compile(r"^tests/[^/]+/(hidden|mutants)/"),
-                   re.compile(r"^tests/grader/hostile/"))
+                   re.compile(r"^tests/grader/hostile/"), re.compile(r"^tests/fuzz/"))
 
 
 def kit_files(root=ROOT):

@@ -965,8 +965,8 @@ def trace_causes(rubric, report):
             continue  # its process failed as a whole (a crash, a time-out): the status says why
         for c in task["checks"]:
             need = needs.get(id(c)) or []
-            if not need:
-                continue
+            if not need or c["reason"].startswith("not implemented: "):
+                continue  # an unwritten function is named with its file and line already
             need = [d for d in need if d in on_their_own] or need
             tasks = " and ".join(f"Task {d}" for d in need)
             c["cause"] = need
