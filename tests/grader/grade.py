@@ -515,13 +515,14 @@ class SubmissionBuild:
         if any(under(Path("/usr/include") / d) for d in ("gtest", "gmock")):
             return False
         roots = [self.root / "common" / "include", self.root / "labs" / self.lab["id"], self.src,
-                 Path("/usr")]
+                 self.out, Path("/usr")]
         return any(under(r) for r in roots)
 
     def run_sandboxed(self, argv, limits, rw=()):
         ro = [(self.root / "common" / "include", self.root / "common" / "include"),
               (self.root / "labs" / self.lab["id"], self.root / "labs" / self.lab["id"]),
-              (self.src, self.src)]
+              (self.src, self.src),
+              (self.out, self.out)]  # what earlier steps made of it (a shader lab's table)
         hide = [self.root] + ([self.build] if not self.build.is_relative_to(self.root) else [])
         if self.sandbox.ok:
             cmd = self.sandbox.command(argv, sandbox_env({}), ro=ro, rw=rw, hide=hide,
@@ -540,6 +541,19 @@ class SubmissionBuild:
             raise GradeError(f"does not compile: the compiler ran for over "
                              f"{limits.get('compile_timeout_s', 120)} s")
 
+    def run_plain(self, argv):
+        """A step that runs none of the submission's code (embedding shader text, the archive,
+        a link), outside the sandbox; returns None or the one-line reason it failed."""
+        r = subprocess.run(argv, capture_output=True, text=True, cwd=self.build, timeout=300)
+        if r.returncode == 0:
+            return None
+        text = r.stdout + r.stderr
+        for pattern in (r"(undefined reference to .*)", r"(multiple definition of .*)"):
+            m = re.search(pattern, text)
+            if m:
+                return f"does not link: {m.group(1)}"
+        return "does not build: " + (text.strip().splitlines() or ["(no output)"])[-1]
+
     def make(self, files, label, limits):
         """Compiles and links the submission; returns None or the one-line reason it failed."""
         self.src.mkdir(parents=True, exist_ok=True)
@@ -557,10 +571,13 @@ class SubmissionBuild:
             for o in outputs:
                 Path(o).parent.mkdir(parents=True, exist_ok=True)
         self.sandbox.ok and self.sandbox.give(self.out)
-        for kind, argv in cmds:
+        for kind, argv in cmds:  # in the build's own order (a shader table before its compile)
             if kind != "compile":
+                failure = self.run_plain(argv)
+                if failure:
+                    return failure
                 continue
-            source = next((t for t in argv if t.startswith(str(self.src) + os.sep)), None)
+            source = argv[argv.index("-c") + 1] if argv.index("-c") + 1 < len(argv) else ""
             out_dir = Path(argv[argv.index("-o") + 1]).parent
             r = self.run_sandboxed(argv, limits, rw=[(out_dir, out_dir)])
             # The include check, from the compiler's own list of what the file read (-MD); when
@@ -585,20 +602,6 @@ class SubmissionBuild:
                 if m:
                     return f"does not compile: {m.group(1)}:{m.group(2)}: {m.group(3)}"
                 return "does not compile: " + (text.strip().splitlines() or ["(no output)"])[-1]
-        for kind, argv in cmds:
-            if kind == "compile":
-                continue
-            r = subprocess.run(argv, capture_output=True, text=True, cwd=self.build,
-                               timeout=300)
-            if r.returncode != 0:
-                text = r.stdout + r.stderr
-                m = re.search(r"(undefined reference to .*)", text)
-                if m:
-                    return f"does not link: {m.group(1)}"
-                m = re.search(r"(multiple definition of .*)", text)
-                if m:
-                    return f"does not link: {m.group(1)}"
-                return "does not build: " + (text.strip().splitlines() or ["(no output)"])[-1]
         if not self.test_binary.exists() or not self.driver.exists():
             return "does not build: the grading build made no test program"
         return None
