@@ -7,7 +7,9 @@ namespace cg {
 
 namespace {
 
-double floorOf(const EstimateCheckParams& p) { return double(p.referenceSpp) / double(p.spp); }
+double floorOf(const EstimateCheckParams& p) {
+    return double(p.referenceSpp) / double(p.spp);
+}
 
 // The output's variance, each pixel at most kVarianceCap times the reference's at params.spp.
 ImageEstimate capped(const ImageEstimate& output, const ImageEstimate& reference,
@@ -47,8 +49,8 @@ EstimateVerdict checkEstimate(const ImageEstimate& output, const ImageEstimate& 
             std::abs(v.test.whole.z) >= p.zBound ? v.test.whole : v.test.worstTile;
         std::ostringstream f;
         f << describe(worst) << "; |z| must stay below " << p.zBound << " at " << p.spp
-          << " samples per pixel (the whole image and each of " << v.test.tiles
-          << " tiles of " << p.tileSize << " pixels)";
+          << " samples per pixel (the whole image and each of " << v.test.tiles << " tiles of "
+          << p.tileSize << " pixels)";
         v.failure = f.str();
     }
     return v;

@@ -24,8 +24,8 @@ std::string labDriverPath() {
 namespace fs = std::filesystem;
 
 int runLabDriver(const std::string& args, std::string& err) {
-    const fs::path log = fs::temp_directory_path() / ("cg-driver-" + std::to_string(getpid()) +
-                                                     ".stderr");
+    const fs::path log =
+        fs::temp_directory_path() / ("cg-driver-" + std::to_string(getpid()) + ".stderr");
     const std::string cmd =
         labDriverPath() + " --quiet " + args + " 2>" + log.string() + " >/dev/null";
     const int status = std::system(cmd.c_str());

@@ -39,9 +39,10 @@ void TaskSurvey::skip(const std::string& picture, const std::vector<std::string>
 void TaskSurvey::finish() const {
     if (!first_) return;
     std::cerr << lab_ << ": some tasks are not written yet (see handouts/" << lab_ << ".md):\n";
-    for (const Task& t : tasks_) std::cerr << "  Task " << t.id << " " << t.title << ": "
-                                           << t.status << "\n";
-    for (const std::string& s : skipped_) std::cerr << "  left out: " << s << "\n";
+    for (const Task& t : tasks_)
+        std::cerr << "  Task " << t.id << " " << t.title << ": " << t.status << "\n";
+    for (const std::string& s : skipped_)
+        std::cerr << "  left out: " << s << "\n";
     throw *first_;
 }
 

@@ -14,12 +14,10 @@
 namespace {
 
 class ResultChannel : public ::testing::EmptyTestEventListener {
-  public:
+public:
     explicit ResultChannel(int fd) : fd_(fd) {}
 
-    void OnTestStart(const ::testing::TestInfo& info) override {
-        send({{"start", name(info)}});
-    }
+    void OnTestStart(const ::testing::TestInfo& info) override { send({{"start", name(info)}}); }
 
     void OnTestEnd(const ::testing::TestInfo& info) override {
         nlohmann::json failures = nlohmann::json::array();
@@ -35,7 +33,7 @@ class ResultChannel : public ::testing::EmptyTestEventListener {
         send({{"end", name(info)}, {"passed", !r->Failed()}, {"failures", failures}});
     }
 
-  private:
+private:
     static std::string name(const ::testing::TestInfo& info) {
         return std::string(info.test_suite_name()) + "." + info.name();
     }

@@ -63,11 +63,11 @@ void expectMatchesReferenceIn(const std::string& refDir, const std::string& name
     const fs::path ref = fs::path(refDir) / (name + ".png");
     if (env("CG_CHECKS_OUT"))
         catalogue({{"kind", "image"},
-               {"image", name},
-               {"ref", kitRelative(ref)},
-               {"fail_per_channel", t.failPerChannel},
-               {"max_fail_fraction", t.maxFailFraction},
-               {"hard_cap", t.hardCap}});
+                   {"image", name},
+                   {"ref", kitRelative(ref)},
+                   {"fail_per_channel", t.failPerChannel},
+                   {"max_fail_fraction", t.maxFailFraction},
+                   {"hard_cap", t.hardCap}});
     if (const char* stage = env("CG_REFS_OUT")) {
         const bool hidden = fs::path(refDir).parent_path().filename() == "hidden";
         saveImage(output, (fs::path(stage) / (hidden ? "hidden" : "") / (name + ".png")).string());
@@ -112,12 +112,12 @@ void expectConvergesToIn(const std::string& refDir, const std::string& name,
     const EstimateCheckParams params{check.spp, check.referenceSpp, check.tileSize, check.zBound};
     if (env("CG_CHECKS_OUT"))
         catalogue({{"kind", "estimate"},
-               {"image", name},
-               {"ref", kitRelative(ref)},
-               {"spp", check.spp},
-               {"reference_spp", check.referenceSpp},
-               {"tile", check.tileSize},
-               {"z_bound", check.zBound}});
+                   {"image", name},
+                   {"ref", kitRelative(ref)},
+                   {"spp", check.spp},
+                   {"reference_spp", check.referenceSpp},
+                   {"tile", check.tileSize},
+                   {"z_bound", check.zBound}});
     if (const char* stage = env("CG_REFS_OUT")) {
         const bool quick = env("CG_REFS_QUICK") != nullptr;
         const bool hidden = fs::path(refDir).parent_path().filename() == "hidden";
@@ -161,10 +161,9 @@ void expectConvergesToIn(const std::string& refDir, const std::string& name,
     saveImage(output.mean, (dir / "output.png").string());
     saveImage(reference.mean, (dir / "reference.png").string());
     saveImage(zPicture(output, reference, params), (dir / "z.png").string());
-    std::ofstream((dir / "compare.txt").string())
-        << (v.passed ? "pass" : "fail") << "\n"
-        << v.whole << "\n"
-        << v.worstTile << "\n";
+    std::ofstream((dir / "compare.txt").string()) << (v.passed ? "pass" : "fail") << "\n"
+                                                  << v.whole << "\n"
+                                                  << v.worstTile << "\n";
     if (v.passed) return;
     ADD_FAILURE() << name << ": " << v.failure << "; see " << (dir / "z.png").string() << ". "
                   << hint;

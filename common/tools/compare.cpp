@@ -8,8 +8,8 @@
 // cg-compare --batch: one comparison per line of standard input (its arguments separated by
 // tabs); for each, one line out: the exit code, a tab, the verdict. The grader's way to decide
 // all of a submission's pictures in one process (loading OpenImageIO costs about 0.2 s).
-#include "cg/cli.h"
 #include "cg/compare.h"
+#include "cg/cli.h"
 #include "cg/error.h"
 #include "cg/estimate_check.h"
 #include <filesystem>
@@ -37,8 +37,7 @@ int compareEstimates(const std::string& reference, const std::string& output,
         return 1;
     }
     const cg::EstimateVerdict v = cg::checkEstimate(out, ref, params);
-    std::cout << output << ": " << (v.passed ? v.whole : v.failure) << "\n"
-              << v.worstTile << "\n";
+    std::cout << output << ": " << (v.passed ? v.whole : v.failure) << "\n" << v.worstTile << "\n";
     if (!pictures.empty()) {
         std::filesystem::create_directories(pictures);
         cg::saveImage(out.mean, pictures + "/output.png");
@@ -58,8 +57,7 @@ int compareOnce(int argc, char** argv) {
     cg::EstimateCheckParams params;
     app.add_option("reference", reference, "Reference image (with --estimate: its base name)")
         ->required();
-    app.add_option("output", output, "Image to check (with --estimate: its base name)")
-        ->required();
+    app.add_option("output", output, "Image to check (with --estimate: its base name)")->required();
     app.add_option("--fail", t.failPerChannel, "Per-channel error a pixel may have")
         ->capture_default_str();
     app.add_option("--fraction", t.maxFailFraction, "Fraction of pixels allowed to fail")
@@ -117,9 +115,11 @@ int main(int argc, char** argv) {
     while (std::getline(std::cin, line)) {
         std::vector<std::string> args{"cg-compare"};
         std::stringstream fields(line);
-        for (std::string f; std::getline(fields, f, '\t');) args.push_back(f);
+        for (std::string f; std::getline(fields, f, '\t');)
+            args.push_back(f);
         std::vector<char*> ptrs;
-        for (std::string& a : args) ptrs.push_back(a.data());
+        for (std::string& a : args)
+            ptrs.push_back(a.data());
         std::ostringstream out, err;
         std::streambuf* oldOut = std::cout.rdbuf(out.rdbuf());
         std::streambuf* oldErr = std::cerr.rdbuf(err.rdbuf());

@@ -75,22 +75,21 @@ int main(int argc, char** argv) {
     flags.width = 320;
     flags.height = 240;
     flags.scene = std::string(CG_LAB_DATA_DIR) + "/scene.json";
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kScene | cg::kWidth | cg::kHeight |
-                                       cg::kThreads | cg::kWindow | cg::kStudy |
-                                       cg::kQuiet);
+    cg::addCommonFlags(app, flags,
+                       cg::kOut | cg::kScene | cg::kWidth | cg::kHeight | cg::kThreads |
+                           cg::kWindow | cg::kStudy | cg::kQuiet);
     bool noShadows = false;
     app.add_flag("--no-shadows", noShadows, "Shade without shadow rays");
     return cg::runMain(app, argc, argv, [&] {
-        const cg::Scene scene = cg::loadScene(flags.scene, {.orthographic = false,
-                                                            .pointLights = true,
-                                                            .glossy = true});
+        const cg::Scene scene = cg::loadScene(
+            flags.scene, {.orthographic = false, .pointLights = true, .glossy = true});
         cg::TaskSurvey tasks = surveyTasks();
         // Shading needs 15.3, shadows 15.2 and 15.4 too; the ray caster 15.1 and 15.2; the
         // rasterizer 15.5 to 15.8 (its shadow rays are the ray caster's).
         std::vector<std::string> shading = {"15.3"};
         if (!noShadows) shading.insert(shading.end(), {"15.2", "15.4"});
-        std::vector<std::string> castNeeds = {"15.1", "15.2"}, rasterNeeds = {"15.5", "15.6",
-                                                                             "15.7", "15.8"};
+        std::vector<std::string> castNeeds = {"15.1", "15.2"},
+                                 rasterNeeds = {"15.5", "15.6", "15.7", "15.8"};
         castNeeds.insert(castNeeds.end(), shading.begin(), shading.end());
         rasterNeeds.insert(rasterNeeds.end(), shading.begin(), shading.end());
         const bool castable = tasks.written(castNeeds), rasterable = tasks.written(rasterNeeds);
@@ -103,16 +102,15 @@ int main(int argc, char** argv) {
         cg::Image cast, raster;
         if (castable && flags.window) {
             // The ray caster is the slow one: show its tiles as they finish.
-            cg::showWhileRendering("15-raycast-raster: ray casting", o.width, o.height,
-                                   [&](cg::ViewerSink& sink) {
-                                       sink.setTileCount(tileCount(o));
-                                       RenderOptions shown = o;
-                                       shown.tileDone = [&](const cg::Image& image,
-                                                            const cg::Tile& tile) {
-                                           sink.tileDone(image, tile);
-                                       };
-                                       cast = renderRaycast(scene, shown);
-                                   });
+            cg::showWhileRendering(
+                "15-raycast-raster: ray casting", o.width, o.height, [&](cg::ViewerSink& sink) {
+                    sink.setTileCount(tileCount(o));
+                    RenderOptions shown = o;
+                    shown.tileDone = [&](const cg::Image& image, const cg::Tile& tile) {
+                        sink.tileDone(image, tile);
+                    };
+                    cast = renderRaycast(scene, shown);
+                });
         } else if (castable) {
             cast = renderRaycast(scene, o);
         } else {
@@ -124,7 +122,8 @@ int main(int argc, char** argv) {
             tasks.skip("raster.png", rasterNeeds);
         const fs::path out(flags.out);
         fs::create_directories(out);
-        for (auto [image, name] : {std::pair{&cast, "raycast.png"}, std::pair{&raster, "raster.png"}}) {
+        for (auto [image, name] :
+             {std::pair{&cast, "raycast.png"}, std::pair{&raster, "raster.png"}}) {
             if (image->width == 0) continue;
             cg::saveImage(*image, (out / name).string());
             std::printf("wrote %s\n", (out / name).c_str());
@@ -136,11 +135,11 @@ int main(int argc, char** argv) {
             std::printf("wrote %s\n", (out / "difference.png").c_str());
             std::printf("%zu triangles, %zu lights, %dx%d: the two pictures differ by more than "
                         "1/255 in %ld of %d pixels (%.3f%%)\n",
-                        scene.triangles.size(), scene.lights.size(), o.width, o.height,
-                        differing, o.width * o.height, 100.0 * differing / (o.width * o.height));
+                        scene.triangles.size(), scene.lights.size(), o.width, o.height, differing,
+                        o.width * o.height, 100.0 * differing / (o.width * o.height));
         } else {
-            tasks.skip("difference.png", {"15.1", "15.2", "15.3", "15.4", "15.5", "15.6", "15.7",
-                                          "15.8"});
+            tasks.skip("difference.png",
+                       {"15.1", "15.2", "15.3", "15.4", "15.5", "15.6", "15.7", "15.8"});
         }
         tasks.finish(); // exit code 2 naming what is left, once the pictures are written
         if (flags.study) runStudies(scene, out, flags.quiet);

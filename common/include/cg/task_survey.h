@@ -11,7 +11,7 @@
 namespace cg {
 
 class TaskSurvey {
-  public:
+public:
     // Calls every probe (as checkTasks does); prints nothing yet.
     TaskSurvey(std::string lab, const std::vector<TaskProbe>& tasks);
 
@@ -26,7 +26,7 @@ class TaskSurvey {
     // thrown again (the driver's exit code 2).
     void finish() const;
 
-  private:
+private:
     struct Task {
         std::string id, title, status;
     };
