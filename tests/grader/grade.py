@@ -113,7 +113,7 @@ def rubric_problems(rubric, tests):
     return problems
 
 
-# ------------------------------------------------------------------------------ running
+# ------------------------------------------------------------------------------ limits and reasons
 
 def tree_snapshot(root):
     """Contents of every source file a submission could tamper with, by path."""
@@ -190,7 +190,9 @@ def _gtest_parts(message):
             expr = lines[i].strip()
             i += 1
             if i < len(lines) and lines[i].strip().startswith("Which is:"):
-                expr = lines[i].strip()[len("Which is:"):].strip()
+                value = lines[i].strip()[len("Which is:"):].strip()
+                if "-byte object <" not in value:  # raw bytes: the expression says more
+                    expr = value
                 i += 1
             shown.append(expr)
         summary = " and ".join(shown[:2]) + " differ"
@@ -264,6 +266,8 @@ def failure_reason(failures, limits):
         shown.add(key)
         # The test's words, less the task ids and sections they cite: do they carry a number?
         bare = re.sub(r"Task \d+\.\d+|§[\d.\-]+|(Eq|Figure)\. ?[\d.]+", "", own)
+        if "-byte object <" in summary:
+            summary = ""  # a value GoogleTest could only print as raw bytes says nothing
         if own and summary and not said and not re.search(r"\d", bare):
             said.append(f"{own} (measured: {summary})")
         else:
@@ -849,7 +853,7 @@ def check_reports(events, expected, rc):
 
 
 def run_group(binary, patterns, expected, limits, env, root, log_dir, label, lab_id=None,
-              sandbox=None, scratch=None, extra_ro=()):
+              sandbox=None, scratch=None):
     """Runs the tests matching `patterns` (`expected`, in order) in one limited process, in the
     sandbox when there is one. Returns (status, detail, {test: failure texts or None})."""
     log_dir.mkdir(parents=True, exist_ok=True)
@@ -866,11 +870,11 @@ def run_group(binary, patterns, expected, limits, env, root, log_dir, label, lab
         copied = kit_copy(lab_id, copy, root)
         sandbox.give(copy)
         sandbox.give(art)
-        build = Path(binary).parent.parent
+        bindir = Path(binary).parent  # the submission's programs, in its scratch folder
         rw = [(copy / "labs" / lab_id, root / "labs" / lab_id),
               (copy / "tests" / lab_id, root / "tests" / lab_id), (art, art)]
-        cmd = sandbox.command(argv, sandbox_env(env), ro=[(build / "bin", build / "bin")] +
-                              list(extra_ro), rw=rw, hide=[root], cwd=art)
+        cmd = sandbox.command(argv, sandbox_env(env), ro=[(bindir, bindir)],
+                              rw=rw, hide=[root], cwd=art)
     else:
         snap = tree_snapshot(root)
         cmd = argv
@@ -970,7 +974,11 @@ def trace_causes(rubric, report):
             need = needs.get(id(c)) or []
             if not need or c["reason"].startswith("not implemented: "):
                 continue  # an unwritten function is named with its file and line already
-            need = [d for d in need if d in on_their_own] or need
+            # Only a task that fails on its own is a cause; with none (a prerequisite failing
+            # only because this task does), the check's own words are the better guide.
+            need = [d for d in need if d in on_their_own]
+            if not need:
+                continue
             tasks = " and ".join(f"Task {d}" for d in need)
             c["cause"] = need
             c["reason"] = (f"fails because {tasks}'s checks fail: fix "
