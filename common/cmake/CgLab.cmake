@@ -219,6 +219,13 @@ function(cg_add_lab id)
         endforeach()
         _cg_lab_flavour(${id} ${nn} _solution solution "${solution_files}")
         _cg_lab_meta_checks(${id} ${nn} "${LAB_STUDENT}")
+        # The untouched starter's driver names what its picture needs (never a silent stop).
+        add_test(NAME meta.${id}.starter_names_what_is_left
+                 COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:lab${nn}_run>
+                         -DPICTURE=${LAB_PICTURE} -DWORK=${CMAKE_BINARY_DIR}/test-output/${id}/left-out
+                         -P ${CMAKE_SOURCE_DIR}/common/cmake/DriverLeftOut.cmake)
+        set_tests_properties(meta.${id}.starter_names_what_is_left
+                             PROPERTIES LABELS "${id};meta" TIMEOUT 120)
         if(LAB_WINDOW_TEST)
             list(POP_FRONT LAB_WINDOW_TEST picture)
             find_program(CG_XVFB_RUN xvfb-run)

@@ -13,7 +13,16 @@ TaskSurvey::TaskSurvey(std::string lab, const std::vector<TaskProbe>& tasks)
         } catch (const NotImplemented& e) {
             if (!first_) first_ = e;
             missing_.insert(t.id);
-            status = "not implemented (" + e.function() + ", " + e.where() + ")";
+            const auto earlier = byFunction_.find(e.function());
+            if (earlier != byFunction_.end() && tasks_[earlier->second].id != t.id) {
+                // The probe reached another task's unwritten function first: this one may
+                // well be written, but cannot run until that one is.
+                status = "cannot run yet: it calls " + e.function() + " (Task " +
+                         tasks_[earlier->second].id + "), not written yet";
+            } else {
+                byFunction_.emplace(e.function(), tasks_.size());
+                status = "not implemented (" + e.function() + ", " + e.where() + ")";
+            }
         } catch (const std::exception&) {
             // Written, but this trivial input upset it: the real run will say more.
         }
@@ -34,6 +43,22 @@ void TaskSurvey::skip(const std::string& picture, const std::vector<std::string>
             needs.find("Task " + t.id + " ") == std::string::npos)
             needs += (needs.empty() ? "" : ", ") + ("Task " + t.id + " (" + t.title + ")");
     skipped_.push_back(picture + " needs " + needs);
+}
+
+bool TaskSurvey::attempt(const std::string& picture, const std::function<void()>& make) {
+    try {
+        make();
+        return true;
+    } catch (const NotImplemented& e) {
+        if (!first_) first_ = e; // a task no probe reached: still exit 2, naming it
+        const auto found = byFunction_.find(e.function());
+        skipped_.push_back(picture + " needs " +
+                           (found != byFunction_.end() ? "Task " + tasks_[found->second].id + " (" +
+                                                             tasks_[found->second].title + ")"
+                                                       : e.where()) +
+                           ": " + e.function() + " is not written yet");
+        return false;
+    }
 }
 
 void TaskSurvey::finish() const {

@@ -7,7 +7,7 @@
 //   tools/labs run 02-clock-scene -- --time 10:08          another time
 //   tools/labs run 02-clock-scene -- --frames 8 --step 7.5 frame_000.png ... frame_007.png
 #include "cg/cli.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "clock.h"
 
 #include <cmath>
@@ -23,10 +23,11 @@ namespace {
 
 constexpr float kPixelsPerMm = 4.0f;
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkClockTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws each picture whose tasks are written and names the rest.
+cg::TaskSurvey surveyClockTasks() {
     // clang-format off
-    cg::checkTasks("02-clock-scene", {
+    return cg::TaskSurvey("02-clock-scene", {
         {"02.1", "hand angles from the time", [] { handAngles(1, 45); }},
         {"02.2", "scale then translate", [] { scaleThenTranslate({1, 1}, {0, 0}); }},
         {"02.2", "translate then scale", [] { translateThenScale({1, 1}, {0, 0}); }},
@@ -83,29 +84,44 @@ int main(int argc, char** argv) {
     return cg::runMain(app, argc, argv, [&] {
         double hours = 0, minutes = 0;
         parseTime(time, hours, minutes); // bad input exits 1 before any task runs
-        checkClockTasks();
-        ClockScene clock = makeClock();
-        // Draw everything before writing anything: nothing is written half-way.
+        cg::TaskSurvey tasks = surveyClockTasks();
+        // Draw everything before writing anything: nothing is written half-way. A picture
+        // whose tasks are not all written is left out and named at the end.
         std::vector<std::pair<std::string, cg::Canvas>> pictures;
-        pictures.emplace_back("clock", drawClockAt(clock, hours, minutes));
-        cg::Canvas orders(60, 60);
-        drawScene(*makeOrdersScene({2, 1.5}, {8, 14}), orders);
-        pictures.emplace_back("orders", orders);
-        for (int i = 0; i < frames; ++i) {
-            // Clock time runs on from --time, wrapping at midnight.
-            const double t = std::fmod(hours * 60 + minutes + i * stepMinutes, 24 * 60);
-            char name[32];
-            std::snprintf(name, sizeof name, "frame_%03d", i);
-            pictures.emplace_back(name, drawClockAt(clock, std::floor(t / 60), std::fmod(t, 60)));
-        }
-        const HandAngles a = handAngles(hours, minutes);
+        tasks.attempt("clock.png", [&] {
+            ClockScene clock = makeClock();
+            pictures.emplace_back("clock", drawClockAt(clock, hours, minutes));
+        });
+        if (frames > 0)
+            tasks.attempt("the animation frames", [&] {
+                ClockScene clock = makeClock();
+                std::vector<std::pair<std::string, cg::Canvas>> drawn;
+                for (int i = 0; i < frames; ++i) {
+                    // Clock time runs on from --time, wrapping at midnight.
+                    const double t = std::fmod(hours * 60 + minutes + i * stepMinutes, 24 * 60);
+                    char name[32];
+                    std::snprintf(name, sizeof name, "frame_%03d", i);
+                    drawn.emplace_back(name,
+                                       drawClockAt(clock, std::floor(t / 60), std::fmod(t, 60)));
+                }
+                pictures.insert(pictures.end(), drawn.begin(), drawn.end());
+            });
+        tasks.attempt("orders.png", [&] {
+            cg::Canvas orders(60, 60);
+            drawScene(*makeOrdersScene({2, 1.5}, {8, 14}), orders);
+            pictures.emplace_back("orders", orders);
+        });
         const fs::path out(flags.out);
         for (const auto& [name, canvas] : pictures) {
             canvas.savePng((out / (name + ".png")).string(), kPixelsPerMm);
             if (!flags.quiet) std::printf("wrote %s\n", (out / (name + ".png")).c_str());
         }
-        std::printf("at %s the hour hand is at %.2f degrees and the minute hand at %.2f degrees "
-                    "(clockwise from 12:00)\n",
-                    time.c_str(), a.hourDegrees, a.minuteDegrees);
+        tasks.attempt("the hand angles", [&] {
+            const HandAngles a = handAngles(hours, minutes);
+            std::printf("at %s the hour hand is at %.2f degrees and the minute hand at %.2f "
+                        "degrees (clockwise from 12:00)\n",
+                        time.c_str(), a.hourDegrees, a.minuteDegrees);
+        });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

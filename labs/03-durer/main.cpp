@@ -7,11 +7,12 @@
 #include "cg/cli.h"
 #include "cg/parallel.h"
 #include "cg/progress.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "durer.h"
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -28,10 +29,12 @@ cg::Canvas drawPicture(const durer::Model& model, const durer::ViewSquare& view,
     return canvas;
 }
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkDurerTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyDurerTasks() {
     using namespace durer;
-    cg::checkTasks("03-durer", {
+    // clang-format off
+    return cg::TaskSurvey("03-durer", {
         {"03.1", "project onto the picture plane", [] { projectToPicturePlane({0, 0, 1}); }},
         {"03.2", "view square to unit square", [] { viewSquareToUnit({0, 0}, ViewSquare{}); }},
         {"03.3", "clip to the near plane", [] { glm::vec3 a(0, 0, 1), b(0, 0, 2);
@@ -43,6 +46,7 @@ void checkDurerTasks() {
                                              parseModel(in, "probe"); }},
         {"03.5", "turntable frame", [] { turntableFrame(Model{}, 0, 1); }},
     });
+    // clang-format on
 }
 
 } // namespace
@@ -63,7 +67,8 @@ int main(int argc, char** argv) {
     app.add_option("--frames", frames, "Also write a turntable animation of this many frames")
         ->check(CLI::Range(0, 3600));
     app.add_option("--ppm", pixelsPerMm, "PNG resolution in pixels per millimetre")
-        ->check(CLI::Range(0.5f, 40.0f))->capture_default_str();
+        ->check(CLI::Range(0.5f, 40.0f))
+        ->capture_default_str();
     app.add_flag("--no-grid", noGrid, "Plain paper instead of graph paper");
 
     return cg::runMain(app, argc, argv, [&] {
@@ -73,30 +78,28 @@ int main(int argc, char** argv) {
             if (!(square.min.x < square.max.x && square.min.y < square.max.y))
                 throw cg::InputError("--view: need xmin < xmax and ymin < ymax");
         }
-        // Read and draw everything before writing anything: bad input leaves no files behind.
-        // The model is read first, so a malformed file is reported whatever else is unwritten.
-        durer::Model m;
-        try {
-            m = durer::readModelFile(model);
-        } catch (const cg::NotImplemented&) {
-            try {
-                checkDurerTasks(); // lists every unwritten task
-            } catch (const cg::NotImplemented&) {
-            }
-            throw; // and stops on the parser's
-        }
-        checkDurerTasks();
-        const cg::Canvas picture = drawPicture(m, square, !noGrid);
+        // Read and draw everything before writing anything: bad input leaves no files behind,
+        // and is reported whatever else is unwritten.
+        cg::TaskSurvey tasks = surveyDurerTasks();
         const std::string stem = fs::path(model).stem().string();
+        durer::Model m;
+        std::optional<cg::Canvas> picture;
+        const bool read = tasks.attempt(stem + ".png", [&] {
+            m = durer::readModelFile(model);
+            picture = drawPicture(m, square, !noGrid);
+        });
         const fs::path out(flags.out);
-        picture.savePng((out / (stem + ".png")).string(), pixelsPerMm);
-        picture.saveSvg((out / (stem + ".svg")).string());
-        std::printf("wrote %s (%zu vertices, %zu edges drawn as %zu segments)\n",
-                    (out / (stem + ".png")).c_str(), m.vertices.size(), m.edges.size(),
-                    picture.segments().size());
-        std::printf("wrote %s\n", (out / (stem + ".svg")).c_str());
-
-        if (frames > 0) {
+        if (picture) {
+            picture->savePng((out / (stem + ".png")).string(), pixelsPerMm);
+            picture->saveSvg((out / (stem + ".svg")).string());
+            std::printf("wrote %s (%zu vertices, %zu edges drawn as %zu segments)\n",
+                        (out / (stem + ".png")).c_str(), m.vertices.size(), m.edges.size(),
+                        picture->segments().size());
+            std::printf("wrote %s\n", (out / (stem + ".svg")).c_str());
+        }
+        // The first frame is tried alone, so an unwritten turntable leaves no frames behind.
+        if (frames > 0 && read &&
+            tasks.attempt("the turntable frames", [&] { durer::turntableFrame(m, 0, frames); })) {
             cg::ThreadLimit limit(flags.threads);
             cg::Progress progress("turntable", frames, flags.quiet);
             const fs::path dir = out / "frames";
@@ -108,6 +111,9 @@ int main(int argc, char** argv) {
                 progress.advance();
             });
             std::printf("wrote %d frames to %s/\n", frames, dir.c_str());
+        } else if (frames > 0 && !read) {
+            tasks.skip("the turntable frames", {"03.1", "03.2", "03.3", "03.4", "03.5"});
         }
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

@@ -3,11 +3,13 @@
 // lets you edit the points and set the steps live; with --study it measures how fast the cut
 // polygons approach the limit curve.
 //
-//   tools/labs run 04-corner-cutting                      out/04-corner-cutting/corner_cutting.png,
-//   .svg tools/labs run 04-corner-cutting -- --steps 6         six steps instead of four tools/labs
-//   run 04-corner-cutting -- --points labs/04-corner-cutting/data/star.txt --closed tools/labs run
-//   04-corner-cutting -- --window          the test bed: click, drag, delete points tools/labs run
-//   04-corner-cutting -- --study           also study.csv and study.png
+// clang-format off
+//   tools/labs run 04-corner-cutting                    out/04-corner-cutting/corner_cutting.png, .svg
+//   tools/labs run 04-corner-cutting -- --steps 6       six steps instead of four
+//   tools/labs run 04-corner-cutting -- --points labs/04-corner-cutting/data/star.txt --closed
+//   tools/labs run 04-corner-cutting -- --window        the test bed: click, drag, delete points
+//   tools/labs run 04-corner-cutting -- --study         also study.csv and study.png
+// clang-format on
 //
 // Points files: one point a line, "x y" in mm on the 160 x 120 mm paper, '#' starts a comment.
 // After --window, the edited points are saved as points.txt beside the picture.
@@ -15,9 +17,9 @@
 #include "cg/error.h"
 #include "cg/plot.h"
 #include "cg/points_file.h"
+#include "cg/task_survey.h"
 #include "cg/testbed.h"
 #include "cg/timing.h"
-#include "cg/todo.h"
 #include "corner_cutting.h"
 #include "picture.h"
 
@@ -38,11 +40,12 @@ namespace {
 
 constexpr int kMaxWindowSteps = 10; // the window's slider: more is slow to draw 60 times a second
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkCornerTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyCornerTasks() {
     const std::vector<Point> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     // clang-format off
-    cg::checkTasks("04-corner-cutting", {
+    return cg::TaskSurvey("04-corner-cutting", {
         {"04.1", "one step, closed polygon", [&] { cutCornersClosed(square); }},
         {"04.2", "one step, open polygon", [&] { cutCornersOpen(square); }},
         {"04.3", "repeated steps", [&] { cornerCut(square, true, 1); }},
@@ -113,10 +116,8 @@ int main(int argc, char** argv) {
     app.add_flag("--closed", closed, "Cut a closed polygon (the last point joins the first)");
 
     return cg::runMain(app, argc, argv, [&] {
-        checkCornerTasks();
+        cg::TaskSurvey tasks = surveyCornerTasks();
         std::vector<Point> points = cg::readPointsFile(pointsFile);
-        cornerCut(points, closed, steps); // refuses too many steps before a window opens
-
         cg::TestBedOptions bed;
         bed.title = "04-corner-cutting: click to add, drag to move, right-click to delete";
         bed.widthMm = kPaperWidthMm;
@@ -125,7 +126,11 @@ int main(int argc, char** argv) {
         const cg::TestBedDraw draw = [&](cg::Canvas& c, const std::vector<Point>& p) {
             drawCornerCutting(c, p, closed, steps);
         };
-        if (flags.window) {
+        // Drawn once first: it refuses too many steps before a window opens, and the window
+        // opens only when the cutting tasks are written.
+        const bool drawable = tasks.attempt("corner_cutting.png",
+                                            [&] { (void)cg::testBedPicture(bed, points, draw); });
+        if (flags.window && drawable) {
             steps = std::min(steps, kMaxWindowSteps);
             cg::runTestBed(bed, points, draw, [&] {
                 // The slider stops where the next step would pass kMaxPoints.
@@ -138,24 +143,33 @@ int main(int argc, char** argv) {
                 changed |= ImGui::Checkbox("closed", &closed);
                 return changed;
             });
+        } else if (flags.window) {
+            tasks.skip("the test bed's window", {"04.1", "04.2", "04.3"});
         }
 
         const fs::path out(flags.out);
         fs::create_directories(out);
-        const cg::Canvas picture = cg::testBedPicture(bed, points, draw);
-        picture.savePng((out / "corner_cutting.png").string(), kPixelsPerMm);
-        picture.saveSvg((out / "corner_cutting.svg").string());
+        if (drawable) {
+            const cg::Canvas picture = cg::testBedPicture(bed, points, draw);
+            picture.savePng((out / "corner_cutting.png").string(), kPixelsPerMm);
+            picture.saveSvg((out / "corner_cutting.svg").string());
+            std::printf("wrote %s and .svg\n", (out / "corner_cutting.png").c_str());
+        }
         if (flags.window) {
             cg::writePointsFile((out / "points.txt").string(), points,
                                 "edited in the 04-corner-cutting test bed");
             std::printf("wrote %s\n", (out / "points.txt").c_str());
         }
-        const std::vector<Point> cut = cornerCut(points, closed, steps);
-        std::printf("wrote %s and .svg: %zu %s points cut %d times make %zu; they are within "
-                    "%.3g mm of the limit curve\n",
-                    (out / "corner_cutting.png").c_str(), points.size(), closed ? "closed" : "open",
-                    steps, cut.size(),
-                    points.empty() ? 0.0 : distanceToLimit(points, closed, cut, steps));
-        if (flags.study) runStudy(points, closed, out, flags.quiet);
+        tasks.attempt("the distance to the limit curve", [&] {
+            const std::vector<Point> cut = cornerCut(points, closed, steps);
+            const double d = points.empty() ? 0.0 : distanceToLimit(points, closed, cut, steps);
+            std::printf("%zu %s points cut %d times make %zu; they are within %.3g mm of the "
+                        "limit curve\n",
+                        points.size(), closed ? "closed" : "open", steps, cut.size(), d);
+        });
+        if (flags.study)
+            tasks.attempt("study.csv and study.png",
+                          [&] { runStudy(points, closed, out, flags.quiet); });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

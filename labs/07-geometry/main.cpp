@@ -9,7 +9,7 @@
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/rng.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "geometry.h"
 #include "pictures.h"
 #include "reference.h"
@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -167,27 +168,48 @@ std::string sci(double v) {
 
 // The two spheres of the extremes (handout table): how your ray-sphere does on each.
 void reportExtremeSpheres() {
-    std::printf("ray-sphere on the extreme spheres (worst error of 64 rays in radii; a miss "
-                "counts as 1):\n");
+    std::string rows; // measured first, printed whole
     for (auto [radius, distance] : {std::pair{1e-3, 1e3}, std::pair{1.0, 1e4}}) {
         const auto f = makeSamples<float>(radius, distance, 64, 7);
         const auto d = makeSamples<double>(radius, distance, 64, 7);
         const ErrorSummary yf = measureErrors(f, yours), tf = measureErrors(f, textbook);
         const ErrorSummary yd = measureErrors(d, yours), td = measureErrors(d, textbook);
-        std::printf("  radius %-5g at %-5g  float: yours %-8s textbook %-8s (%2d missed)  "
-                    "double: yours %-8s textbook %s\n",
-                    radius, distance, sci(yf.max).c_str(), sci(tf.max).c_str(), tf.missed,
-                    sci(yd.max).c_str(), sci(td.max).c_str());
+        char row[256];
+        std::snprintf(row, sizeof row,
+                      "  radius %-5g at %-5g  float: yours %-8s textbook %-8s (%2d missed)  "
+                      "double: yours %-8s textbook %s\n",
+                      radius, distance, sci(yf.max).c_str(), sci(tf.max).c_str(), tf.missed,
+                      sci(yd.max).c_str(), sci(td.max).c_str());
+        rows += row;
     }
+    std::printf("ray-sphere on the extreme spheres (worst error of 64 rays in radii; a miss "
+                "counts as 1):\n%s",
+                rows.c_str());
 }
 
-void writePictures(const fs::path& out, int size) {
+// Each picture whose tasks are written; the overview once all four are.
+void writePictures(const fs::path& out, int size, cg::TaskSurvey& tasks) {
     const Polygon star = pentagram();
-    const cg::Image pictures[] = {insideMap(star, FillRule::EvenOdd, size),
-                                  insideMap(star, FillRule::Nonzero, size), windingMap(star, size),
-                                  barycentricPicture(PictureTriangle{}, size)};
     const char* names[] = {"pentagram_evenodd.png", "pentagram_nonzero.png",
                            "pentagram_winding.png", "barycentric.png"};
+    const std::function<cg::Image()> draw[] = {
+        [&] { return insideMap(star, FillRule::EvenOdd, size); },
+        [&] { return insideMap(star, FillRule::Nonzero, size); },
+        [&] { return windingMap(star, size); },
+        [&] { return barycentricPicture(PictureTriangle{}, size); }};
+    cg::Image pictures[4];
+    bool all = true;
+    for (int i = 0; i < 4; ++i)
+        all &= tasks.attempt(names[i], [&] { pictures[i] = draw[i](); });
+    for (int i = 0; i < 4; ++i) {
+        if (pictures[i].width == 0) continue;
+        cg::saveImage(pictures[i], (out / names[i]).string());
+        std::printf("wrote %s\n", (out / names[i]).c_str());
+    }
+    if (!all) {
+        tasks.skip("overview.png", {"07.4", "07.5"});
+        return;
+    }
     // All four side by side, for the gallery.
     const int gap = std::max(4, size / 25);
     cg::Image overview(4 * size + 3 * gap, size, 3, 1.0f);
@@ -195,10 +217,6 @@ void writePictures(const fs::path& out, int size) {
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x)
                 overview.setRgb(i * (size + gap) + x, y, pictures[i].rgb(x, y));
-    for (int i = 0; i < 4; ++i) {
-        cg::saveImage(pictures[i], (out / names[i]).string());
-        std::printf("wrote %s\n", (out / names[i]).c_str());
-    }
     cg::saveImage(overview, (out / "overview.png").string());
     std::printf("wrote %s\n", (out / "overview.png").c_str());
 }
@@ -312,11 +330,12 @@ void runStudy(const fs::path& out, bool quiet) {
     std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
 }
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkGeometryTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyGeometryTasks() {
     static const Polygon square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     // clang-format off
-    cg::checkTasks("07-geometry", {
+    return cg::TaskSurvey("07-geometry", {
         {"07.1", "implicit form of a line", [] { implicitForm(Line2{}); }},
         {"07.1", "parametric lines meet", [] { intersectLines(Line2{}, Line2{{0, 0}, {0, 1}}); }},
         {"07.1", "implicit lines meet", [] { intersectLines(ImplicitLine2{}, {{1, 0}, 0}); }},
@@ -343,10 +362,12 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     return cg::runMain(app, argc, argv, [&] {
-        checkGeometryTasks();
+        cg::TaskSurvey tasks = surveyGeometryTasks();
         const fs::path out(flags.out);
-        reportExtremeSpheres();
-        writePictures(out, size);
-        if (flags.study) runStudy(out, flags.quiet);
+        tasks.attempt("the extreme spheres", reportExtremeSpheres);
+        writePictures(out, size, tasks);
+        if (flags.study)
+            tasks.attempt("study.csv and study.png", [&] { runStudy(out, flags.quiet); });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

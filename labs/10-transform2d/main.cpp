@@ -4,13 +4,14 @@
 //   tools/labs run 10-transform2d                         out/10-transform2d/lamp.png, normals.png
 //   tools/labs run 10-transform2d -- --base 20 --arm -60 --head 30   other joint angles (degrees)
 #include "cg/cli.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "transform2d.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <optional>
 
 namespace fs = std::filesystem;
 using namespace xf;
@@ -19,9 +20,11 @@ namespace {
 
 constexpr float kPixelsPerMm = 4.0f;
 
-void checkTransformTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyTransformTasks() {
     // clang-format off
-    cg::checkTasks("10-transform2d", {
+    return cg::TaskSurvey("10-transform2d", {
         {"10.1", "translation", [] { translation({1, 2}); }},
         {"10.1", "rotation", [] { rotation(1); }},
         {"10.1", "scaling", [] { scaling({1, 2}); }},
@@ -66,18 +69,28 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(-360.0, 360.0));
 
     return cg::runMain(app, argc, argv, [&] {
-        checkTransformTasks();
+        cg::TaskSurvey tasks = surveyTransformTasks();
         const double k = M_PI / 180;
-        cg::Canvas lamp(80, 60), normals(80, 60);
-        drawScene(makeLampScene(base * k, arm * k, head * k), {{-4, -3}, {4, 3}}, lamp);
-        drawNormals(translation({0.3, 0}) * rotation(0.5) * scaling({2.5, 1}), 24,
-                    {{-4, -3}, {4, 3}}, normals);
+        std::optional<cg::Canvas> lamp, normals;
+        tasks.attempt("lamp.png", [&] {
+            cg::Canvas c(80, 60);
+            drawScene(makeLampScene(base * k, arm * k, head * k), {{-4, -3}, {4, 3}}, c);
+            lamp = c;
+        });
+        tasks.attempt("normals.png", [&] {
+            cg::Canvas c(80, 60);
+            drawNormals(translation({0.3, 0}) * rotation(0.5) * scaling({2.5, 1}), 24,
+                        {{-4, -3}, {4, 3}}, c);
+            normals = c;
+        });
         const fs::path out(flags.out);
-        lamp.savePng((out / "lamp.png").string(), kPixelsPerMm);
-        normals.savePng((out / "normals.png").string(), kPixelsPerMm);
-        if (!flags.quiet)
-            std::printf("wrote %s\nwrote %s\n", (out / "lamp.png").c_str(),
-                        (out / "normals.png").c_str());
-        showFloatFailure();
+        for (auto [canvas, name] :
+             {std::pair{&lamp, "lamp.png"}, std::pair{&normals, "normals.png"}}) {
+            if (!*canvas) continue;
+            (*canvas)->savePng((out / name).string(), kPixelsPerMm);
+            if (!flags.quiet) std::printf("wrote %s\n", (out / name).c_str());
+        }
+        tasks.attempt("the float round trip", showFloatFailure);
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

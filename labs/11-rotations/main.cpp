@@ -8,7 +8,7 @@
 //   tools/labs run 11-rotations -- --study       also study.csv, study.png, study_cost.png
 #include "cg/cli.h"
 #include "cg/plot.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "pictures.h"
 #include "rotations.h"
 
@@ -38,60 +38,80 @@ Quat stripKeyB() {
     return {-q.w, -q.x, -q.y, -q.z};
 }
 
-void writePictures(const fs::path& out, int poses, float pixelsPerMm, bool grid) {
-    std::vector<Mat3> strip;
-    for (int i = 0; i < poses; ++i)
-        strip.push_back(matrixFromQuat(slerp(stripKeyA(), stripKeyB(), double(i) / (poses - 1))));
-    cg::Canvas stripCanvas = pictures::poseStrip(strip);
-
-    // The rigid motion of Images.Task5_RigidMotionTrail: seven poses, the pivot on a line.
-    const Vec3 pivot(2, 0, 0);
-    const RigidTransform a{quatFromAxisAngle({{0, 0, 1}, 0.2}), {-8, -1.2, 0}};
-    const RigidTransform b{quatFromAxisAngle({glm::normalize(Vec3(0, 1, 0.4)), 2.8}),
-                           {6, 0.8, 0.5}};
-    std::vector<Mat3> rotations;
-    std::vector<Vec3> translations;
-    for (int i = 0; i < 7; ++i) {
-        const RigidTransform m = interpolate(a, b, i / 6.0, pivot);
-        rotations.push_back(matrixFromQuat(m.rotation));
-        translations.push_back(m.translation);
-    }
-    cg::Canvas trailCanvas = pictures::motionTrail(rotations, translations, pivot);
-
-    for (auto [canvas, stem] :
-         {std::pair{&stripCanvas, "pose_strip"}, std::pair{&trailCanvas, "rigid_motion"}}) {
-        cg::Canvas paper(canvas->widthMm(), canvas->heightMm());
+// Each picture whose tasks are written: the pose strip through slerp, the rigid motion through
+// interpolate.
+void writePictures(const fs::path& out, int poses, float pixelsPerMm, bool grid,
+                   cg::TaskSurvey& tasks) {
+    std::vector<std::pair<cg::Canvas, std::string>> drawn;
+    tasks.attempt("pose_strip.png", [&] {
+        std::vector<Mat3> strip;
+        for (int i = 0; i < poses; ++i)
+            strip.push_back(
+                matrixFromQuat(slerp(stripKeyA(), stripKeyB(), double(i) / (poses - 1))));
+        drawn.emplace_back(pictures::poseStrip(strip), "pose_strip");
+    });
+    tasks.attempt("rigid_motion.png", [&] {
+        // The rigid motion of Images.Task5_RigidMotionTrail: seven poses, the pivot on a line.
+        const Vec3 pivot(2, 0, 0);
+        const RigidTransform a{quatFromAxisAngle({{0, 0, 1}, 0.2}), {-8, -1.2, 0}};
+        const RigidTransform b{quatFromAxisAngle({glm::normalize(Vec3(0, 1, 0.4)), 2.8}),
+                               {6, 0.8, 0.5}};
+        std::vector<Mat3> rotations;
+        std::vector<Vec3> translations;
+        for (int i = 0; i < 7; ++i) {
+            const RigidTransform m = interpolate(a, b, i / 6.0, pivot);
+            rotations.push_back(matrixFromQuat(m.rotation));
+            translations.push_back(m.translation);
+        }
+        drawn.emplace_back(pictures::motionTrail(rotations, translations, pivot), "rigid_motion");
+    });
+    for (const auto& [canvas, stem] : drawn) {
+        cg::Canvas paper(canvas.widthMm(), canvas.heightMm());
         if (grid) paper.grid(5.0f, 2);
-        for (const cg::Segment2& s : canvas->segments())
+        for (const cg::Segment2& s : canvas.segments())
             paper.segment(s.a, s.b, s.colour, s.widthMm);
-        paper.savePng((out / (std::string(stem) + ".png")).string(), pixelsPerMm);
-        paper.saveSvg((out / (std::string(stem) + ".svg")).string());
-        std::printf("wrote %s\n", (out / (std::string(stem) + ".png")).c_str());
+        paper.savePng((out / (stem + ".png")).string(), pixelsPerMm);
+        paper.saveSvg((out / (stem + ".svg")).string());
+        std::printf("wrote %s\n", (out / (stem + ".png")).c_str());
     }
 }
 
-// A few numbers from your functions, to read beside the handout.
-void report() {
-    const Quat a = stripKeyA(), b = stripKeyB();
-    std::printf("slerp between the pose strip's keys: angle turned from the first key at t =");
-    for (double t : {0.25, 0.5, 0.75, 1.0}) {
-        const Quat s = slerp(a, b, t);
-        const Quat r = multiply(Quat{a.w, -a.x, -a.y, -a.z}, s); // a* s: from a to s
-        std::printf(" %.2f: %.4f", t,
-                    2 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::fabs(r.w)));
-    }
-    std::printf(" rad\n");
-    const EulerAngles e = eulerFromMatrix(matrixFromQuat(b));
-    std::printf("the second key as Euler angles: roll %.4f, pitch %.4f, yaw %.4f rad\n", e.roll,
-                e.pitch, e.yaw);
-    const AxisAngle k = axisAngleFromMatrix(matrixFromQuat(b));
-    std::printf("and as an axis and an angle: (%.4f, %.4f, %.4f), %.4f rad\n", k.axis.x, k.axis.y,
-                k.axis.z, k.angle);
-    const Ball ball{{400, 300}, 200};
-    const Quat drag = arcballRotation({400, 300}, {500, 300}, ball);
-    std::printf("arcball, a drag from the centre half a radius right: q = (%.4f, %.4f, %.4f, "
-                "%.4f)\n",
-                drag.w, drag.x, drag.y, drag.z);
+// A few numbers from your functions, to read beside the handout: each line whose tasks are
+// written.
+void report(cg::TaskSurvey& tasks) {
+    tasks.attempt("the slerp angles", [&] {
+        const Quat a = stripKeyA(), b = stripKeyB();
+        std::string angles;
+        for (double t : {0.25, 0.5, 0.75, 1.0}) {
+            const Quat s = slerp(a, b, t);
+            const Quat r = multiply(Quat{a.w, -a.x, -a.y, -a.z}, s); // a* s: from a to s
+            char one[48];
+            std::snprintf(
+                one, sizeof one, " %.2f: %.4f", t,
+                2 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::fabs(r.w)));
+            angles += one;
+        }
+        std::printf("slerp between the pose strip's keys: angle turned from the first key at "
+                    "t =%s rad\n",
+                    angles.c_str());
+    });
+    tasks.attempt("the Euler angles", [&] {
+        const EulerAngles e = eulerFromMatrix(matrixFromQuat(stripKeyB()));
+        std::printf("the second key as Euler angles: roll %.4f, pitch %.4f, yaw %.4f rad\n", e.roll,
+                    e.pitch, e.yaw);
+    });
+    tasks.attempt("the axis and angle", [&] {
+        const AxisAngle k = axisAngleFromMatrix(matrixFromQuat(stripKeyB()));
+        std::printf("and as an axis and an angle: (%.4f, %.4f, %.4f), %.4f rad\n", k.axis.x,
+                    k.axis.y, k.axis.z, k.angle);
+    });
+    tasks.attempt("the arcball drag", [&] {
+        const Ball ball{{400, 300}, 200};
+        const Quat drag = arcballRotation({400, 300}, {500, 300}, ball);
+        std::printf("arcball, a drag from the centre half a radius right: q = (%.4f, %.4f, "
+                    "%.4f, %.4f)\n",
+                    drag.w, drag.x, drag.y, drag.z);
+    });
 }
 
 // ---------------------------------------------------------------- the study
@@ -298,10 +318,11 @@ void runStudy(const fs::path& out, long steps, int runs, bool quiet) {
                 (out / "study.png").c_str(), (out / "study_cost.png").c_str());
 }
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkRotationTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyRotationTasks() {
     // clang-format off
-    cg::checkTasks("11-rotations", {
+    return cg::TaskSurvey("11-rotations", {
         {"11.1", "Euler angles to a matrix", [] { matrixFromEuler({}); }},
         {"11.1", "a matrix to Euler angles", [] { eulerFromMatrix(Mat3(1.0)); }},
         {"11.2", "Rodrigues' formula", [] { matrixFromAxisAngle({}); }},
@@ -346,10 +367,13 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     return cg::runMain(app, argc, argv, [&] {
-        checkRotationTasks();
+        cg::TaskSurvey tasks = surveyRotationTasks();
         const fs::path out(flags.out);
-        report();
-        writePictures(out, poses, pixelsPerMm, !noGrid);
-        if (flags.study) runStudy(out, steps, runs, flags.quiet);
+        report(tasks);
+        writePictures(out, poses, pixelsPerMm, !noGrid, tasks);
+        if (flags.study)
+            tasks.attempt("study.csv, study.png and study_cost.png",
+                          [&] { runStudy(out, steps, runs, flags.quiet); });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

@@ -9,23 +9,25 @@
 // 12-typed-geometry-benchmark (handouts/12-typed-geometry.md, "What the types cost").
 #include "cg/cli.h"
 #include "cg/error.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "pictures.h"
 #include "typed_geometry.h"
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace fs = std::filesystem;
 using namespace typed;
 
 namespace {
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkTypedGeometryTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyTypedGeometryTasks() {
     const Point3 p(1, 2, 3);
     const Vector3 v(1, 0, 0);
-    cg::checkTasks(
+    return cg::TaskSurvey(
         "12-typed-geometry",
         {
             {"12.1", "point - point", [&] { (void)(p - p); }},
@@ -93,19 +95,25 @@ int main(int argc, char** argv) {
         if (!(std::isfinite(eye[0]) && std::isfinite(eye[1]) && std::isfinite(eye[2])) ||
             eyePoint == Point3(0.0f, 0.6f, 0.0f) || (eye[0] == 0.0f && eye[2] == 0.0f))
             throw cg::InputError("--eye: must be finite, and not straight above the target");
-        checkTypedGeometryTasks();
+        cg::TaskSurvey tasks = surveyTypedGeometryTasks();
         // Draw both before writing either: bad input leaves no files behind.
-        const cg::Canvas normals =
-            pictures::normalsPicture(pictures::defaultSquash(squash[0], squash[1], turn));
-        const cg::Canvas grid =
-            pictures::perspectivePicture(pictures::camera(eyePoint, Point3(0.0f, 0.6f, 0.0f)));
+        std::optional<cg::Canvas> normals, grid;
+        tasks.attempt("normals.png", [&] {
+            normals = pictures::normalsPicture(pictures::defaultSquash(squash[0], squash[1], turn));
+        });
+        tasks.attempt("perspective.png", [&] {
+            grid =
+                pictures::perspectivePicture(pictures::camera(eyePoint, Point3(0.0f, 0.6f, 0.0f)));
+        });
         const fs::path out(flags.out);
-        auto save = [&](const cg::Canvas& canvas, const std::string& name) {
-            canvas.savePng((out / (name + ".png")).string(), pixelsPerMm);
-            canvas.saveSvg((out / (name + ".svg")).string());
+        auto save = [&](const std::optional<cg::Canvas>& canvas, const std::string& name) {
+            if (!canvas) return;
+            canvas->savePng((out / (name + ".png")).string(), pixelsPerMm);
+            canvas->saveSvg((out / (name + ".svg")).string());
             std::printf("wrote %s\n", (out / (name + ".png")).c_str());
         };
         save(normals, "normals");
         save(grid, "perspective");
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

@@ -8,13 +8,14 @@
 #include "camera_matrices.h"
 #include "cg/cli.h"
 #include "cg/plot.h"
-#include "cg/todo.h"
+#include "cg/task_survey.h"
 #include "depth_plot.h"
 #include "scene.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,10 +28,11 @@ namespace {
 // Paper resolution: the picture is width x height pixels at this many pixels per millimetre.
 constexpr float kPixelsPerMm = 4.0f;
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkCameraTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyCameraTasks() {
     // clang-format off
-    cg::checkTasks("13-camera", {
+    return cg::TaskSurvey("13-camera", {
         {"13.1", "world to camera", [] { worldToCamera({0, 0, 1}, {0, 0, 0}, {0, 1, 0}); }},
         {"13.2", "perspective matrix", [] { perspective(60, 1, 0.1, 10); }},
         {"13.3", "orthographic matrix", [] { orthographic(-1, 1, -1, 1, 0.1, 10); }},
@@ -49,10 +51,18 @@ void checkCameraTasks() {
 // Window depth in [0, 1] of a point at distance d, and back, in long double: the study measures
 // the depth formats, so its own arithmetic must add nothing they would be blamed for.
 using LD = long double;
-LD windowDepth(LD d, LD n, LD f) { return f * (d - n) / ((f - n) * d); }
-LD distanceOfDepth(LD w, LD n, LD f) { return f * n / (f - w * (f - n)); }
-LD reversedDepth(LD d, LD n, LD f) { return n * (f - d) / ((f - n) * d); } // 1 - windowDepth
-LD distanceOfReversed(LD r, LD n, LD f) { return f * n / (r * (f - n) + n); }
+LD windowDepth(LD d, LD n, LD f) {
+    return f * (d - n) / ((f - n) * d);
+}
+LD distanceOfDepth(LD w, LD n, LD f) {
+    return f * n / (f - w * (f - n));
+}
+LD reversedDepth(LD d, LD n, LD f) {
+    return n * (f - d) / ((f - n) * d);
+} // 1 - windowDepth
+LD distanceOfReversed(LD r, LD n, LD f) {
+    return f * n / (r * (f - n) + n);
+}
 
 // The smallest distance difference the format can see at distance d: the gap between the
 // distances of the stored value of d and of its next representable neighbour away from the eye.
@@ -61,8 +71,8 @@ double resolvable(const std::string& format, double d, double n, double f) {
         const LD levels = 16777215; // 2^24 - 1
         const LD k = std::round(windowDepth(d, n, f) * levels);
         const LD k1 = k < levels ? k + 1 : k - 1;
-        return double(std::fabs(distanceOfDepth(k1 / levels, n, f) -
-                                distanceOfDepth(k / levels, n, f)));
+        return double(
+            std::fabs(distanceOfDepth(k1 / levels, n, f) - distanceOfDepth(k / levels, n, f)));
     }
     if (format == "float32") {
         const float s = float(windowDepth(d, n, f));
@@ -76,7 +86,7 @@ double resolvable(const std::string& format, double d, double n, double f) {
 }
 
 void runStudy(const fs::path& out) {
-    const double far = 1000;                      // metres
+    const double far = 1000; // metres
     const std::vector<double> distances = {20, 100, 900};
     const std::vector<std::string> formats = {"fixed24", "float32", "reversed_float32"};
     std::vector<double> ratios, nears;
@@ -85,16 +95,16 @@ void runStudy(const fs::path& out) {
         nears.push_back(near);
         ratios.push_back(far / near);
     }
-    cg::CsvTable csv({"format", "near_m", "far_m", "far_over_near", "distance_m",
-                      "resolvable_m", "resolvable_over_distance"});
+    cg::CsvTable csv({"format", "near_m", "far_m", "far_over_near", "distance_m", "resolvable_m",
+                      "resolvable_over_distance"});
     cg::LogLogPlot plot("Smallest depth difference a depth buffer resolves (far = 1000 m)",
                         "far / near", "resolvable depth difference at the distance (m)");
-    const glm::vec3 palette[3] = {{0.000f, 0.188f, 0.445f},
-                                  {0.701f, 0.109f, 0.000f},
-                                  {0.000f, 0.314f, 0.196f}};
+    const glm::vec3 palette[3] = {
+        {0.000f, 0.188f, 0.445f}, {0.701f, 0.109f, 0.000f}, {0.000f, 0.314f, 0.196f}};
     std::printf("\nresolvable depth difference (m), far = %g m:\n%-18s %10s", far, "format",
                 "far/near");
-    for (double d : distances) std::printf("   at %5g m", d);
+    for (double d : distances)
+        std::printf("   at %5g m", d);
     std::printf("\n");
     for (size_t fi = 0; fi < formats.size(); ++fi) {
         std::vector<std::vector<double>> y(distances.size());
@@ -104,10 +114,9 @@ void runStudy(const fs::path& out) {
                 const double r = resolvable(formats[fi], distances[j], nears[i], far);
                 y[j].push_back(r);
                 std::printf(" %11.3g", r);
-                csv.addRow({formats[fi], cg::CsvTable::number(nears[i]),
-                            cg::CsvTable::number(far), cg::CsvTable::number(ratios[i]),
-                            cg::CsvTable::number(distances[j]), cg::CsvTable::number(r),
-                            cg::CsvTable::number(r / distances[j])});
+                csv.addRow({formats[fi], cg::CsvTable::number(nears[i]), cg::CsvTable::number(far),
+                            cg::CsvTable::number(ratios[i]), cg::CsvTable::number(distances[j]),
+                            cg::CsvTable::number(r), cg::CsvTable::number(r / distances[j])});
             }
             std::printf("\n");
         }
@@ -141,8 +150,10 @@ int main(int argc, char** argv) {
     app.add_flag("--no-grid", noGrid, "Plain paper instead of graph paper");
 
     return cg::runMain(app, argc, argv, [&] {
-        checkCameraTasks();
-        const Scene scene = readSceneFile(flags.scene);
+        cg::TaskSurvey tasks = surveyCameraTasks();
+        // Bad input is reported whatever is unwritten; each view is checked as a camera by your
+        // Task 13.6 once it is written (until then, drawing a view names it).
+        const Scene scene = readSceneFile(flags.scene, tasks.written({"13.6"}));
         std::vector<const NamedView*> views;
         std::string names;
         for (const NamedView& v : scene.views) {
@@ -154,35 +165,44 @@ int main(int argc, char** argv) {
                                  " (it has " + names + ")");
         // Draw everything before writing anything: bad input leaves no files behind.
         const double aspect = double(flags.width) / flags.height;
-        std::vector<cg::Canvas> pictures;
-        for (const NamedView* v : views) {
-            cg::Canvas c(flags.width / kPixelsPerMm, flags.height / kPixelsPerMm);
-            if (!noGrid) c.grid(5.0f, 2);
-            drawView(scene, v->spec, c);
-            pictures.push_back(c);
-        }
-        const cg::LogLogPlot depth = depthPlot();
+        std::vector<std::optional<cg::Canvas>> pictures(views.size());
+        for (size_t i = 0; i < views.size(); ++i)
+            tasks.attempt(views[i]->name + ".png", [&] {
+                cg::Canvas c(flags.width / kPixelsPerMm, flags.height / kPixelsPerMm);
+                if (!noGrid) c.grid(5.0f, 2);
+                drawView(scene, views[i]->spec, c);
+                pictures[i] = c;
+            });
+        std::optional<cg::LogLogPlot> depth;
+        tasks.attempt("depth.png", [&] { depth = depthPlot(); });
 
         const fs::path out(flags.out);
         for (size_t i = 0; i < views.size(); ++i) {
+            if (!pictures[i]) continue;
             const std::string stem = (out / views[i]->name).string();
-            pictures[i].savePng(stem + ".png", kPixelsPerMm);
-            pictures[i].saveSvg(stem + ".svg");
+            pictures[i]->savePng(stem + ".png", kPixelsPerMm);
+            pictures[i]->saveSvg(stem + ".svg");
+            std::printf("wrote %s.png\n", stem.c_str());
             const ViewSpec& s = views[i]->spec;
             if (s.projection == Projection::Perspective) {
-                const double fovY = s.fovIsHorizontal ? verticalFov(s.fovDegrees, aspect)
-                                                      : s.fovDegrees;
-                const glm::dvec2 window = viewWindowSize(fovY, aspect, 1);
-                std::printf("wrote %s.png: perspective, %.2f deg across the height, %.2f across "
-                            "the width; view window %.3f x %.3f at distance 1\n",
-                            stem.c_str(), fovY, horizontalFov(fovY, aspect), window.x, window.y);
+                tasks.attempt("the fields of view of " + views[i]->name, [&] {
+                    const double fovY =
+                        s.fovIsHorizontal ? verticalFov(s.fovDegrees, aspect) : s.fovDegrees;
+                    const glm::dvec2 window = viewWindowSize(fovY, aspect, 1);
+                    std::printf("  perspective, %.2f deg across the height, %.2f across the "
+                                "width; view window %.3f x %.3f at distance 1\n",
+                                fovY, horizontalFov(fovY, aspect), window.x, window.y);
+                });
             } else {
-                std::printf("wrote %s.png: orthographic, view window %.3f x %.3f\n", stem.c_str(),
-                            s.height * aspect, s.height);
+                std::printf("  orthographic, view window %.3f x %.3f\n", s.height * aspect,
+                            s.height);
             }
         }
-        depth.savePng((out / "depth.png").string(), 800, 560);
-        std::printf("wrote %s\n", (out / "depth.png").c_str());
-        if (flags.study) runStudy(out);
+        if (depth) {
+            depth->savePng((out / "depth.png").string(), 800, 560);
+            std::printf("wrote %s\n", (out / "depth.png").c_str());
+        }
+        if (flags.study) tasks.attempt("study.csv and study.png", [&] { runStudy(out); });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

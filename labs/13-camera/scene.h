@@ -45,7 +45,9 @@ struct Scene {
     std::vector<NamedView> views;    // in file order
 };
 
-inline Scene parseScene(std::istream& in, const std::string& fileName) {
+// checkCameras = false reads every view without asking worldToClip whether it is a camera: the
+// driver's way of reading a scene, and drawing what it can, while Task 13.6 is unwritten.
+inline Scene parseScene(std::istream& in, const std::string& fileName, bool checkCameras = true) {
     Scene scene;
     int lineNo = 0;
     auto fail = [&](int at, const std::string& what) {
@@ -87,7 +89,7 @@ inline Scene parseScene(std::istream& in, const std::string& fileName) {
         if (!ortho && seen.count("height"))
             fail(seen["height"], "a perspective view has no 'height' (use 'fovy' or 'fovx')");
         try {
-            worldToClip(view.spec, 1.0); // your Task 13.6: is this a camera at all?
+            if (checkCameras) worldToClip(view.spec, 1.0); // your Task 13.6: a camera at all?
         } catch (const cg::InputError& e) {
             fail(viewLine, "view '" + view.name + "': " + e.what());
         }
@@ -177,10 +179,10 @@ inline Scene parseScene(std::istream& in, const std::string& fileName) {
     return scene;
 }
 
-inline Scene readSceneFile(const std::string& path) {
+inline Scene readSceneFile(const std::string& path, bool checkCameras = true) {
     std::ifstream in(path);
     if (!in) throw cg::InputError(path + ": cannot open scene file");
-    return parseScene(in, path);
+    return parseScene(in, path, checkCameras);
 }
 
 // Draws the model's edges as the view sees them on paper widthMm x heightMm (the picture's

@@ -16,7 +16,7 @@
 #include <cg/gl.h>
 #include <cg/gl_live.h>
 #include <cg/image.h>
-#include <cg/todo.h>
+#include <cg/task_survey.h>
 #include <cstdio>
 #include <filesystem>
 #include <imgui.h>
@@ -41,14 +41,14 @@ glm::ivec2 parsePick(const std::string& text, int width, int height) {
     return {x, y};
 }
 
-// Stops with the list of unwritten tasks before drawing anything half-made. Needs a context.
-void checkTasks() {
+// Which tasks are written (needs a context); the driver draws what they allow and names the rest.
+cg::TaskSurvey surveyTasks() {
     const cg::gl::RenderTarget probe(1, 1, true);
     const cg::gl::Program trivial = cg::gl::Program::fromSource(
         "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n", "probe.vert",
         "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", "probe.frag");
     // clang-format off
-    cg::checkTasks("16-opengl", {
+    return cg::TaskSurvey("16-opengl", {
         {"16.1", "buffers and a vertex array", [] { GpuMesh m = uploadMesh(unitBox()); deleteMesh(m); }},
         {"16.2", "the vertex shader", [] { cg::gl::throwIfTodo(cg::gl::labShader("shade.vert")); }},
         {"16.2", "the fragment shader", [] { cg::gl::throwIfTodo(cg::gl::labShader("shade.frag")); }},
@@ -61,6 +61,9 @@ void checkTasks() {
     });
     // clang-format on
 }
+
+// The tasks the lamp's picture needs: everything before picking.
+const std::vector<std::string> kDrawing = {"16.1", "16.2", "16.3", "16.4"};
 
 bool samePose(const LampPose& a, const LampPose& b) {
     return a.baseYaw == b.baseYaw && a.shoulder == b.shoulder && a.elbow == b.elbow &&
@@ -96,12 +99,29 @@ int main(int argc, char** argv) {
         const fs::path out(flags.out);
         Frame frame;
         uint32_t pickedId = kBackground;
+        const auto save = [&](const cg::Image& colour) {
+            fs::create_directories(out);
+            cg::saveImage(colour, (out / "lamp.png").string());
+            std::printf("wrote %s (%d x %d; yaw %g, shoulder %g, elbow %g, head %g degrees)\n",
+                        (out / "lamp.png").c_str(), flags.width, flags.height, pose.baseYaw,
+                        pose.shoulder, pose.elbow, pose.head);
+        };
+        const auto printPick = [&](uint32_t id) {
+            std::printf("pick %d,%d: %s (id %u)\n", pixel->x, pixel->y, partName(id), id);
+        };
         if (flags.window) {
             std::string picked = "click the picture to pick a part";
             LampPose shown = pose, saved;
             bool haveFrame = false;
             cg::gl::runLiveWindow("16-opengl: a desk lamp", flags.width, flags.height, [&] {
-                checkTasks();
+                // The window needs the drawing; clicks need picking too.
+                cg::TaskSurvey tasks = surveyTasks();
+                if (!tasks.written(kDrawing)) {
+                    tasks.skip("the window", kDrawing);
+                    tasks.finish();
+                }
+                const bool canPick = tasks.written({"16.5"});
+                if (!canPick) picked = "picking needs Task 16.5 (not written yet)";
                 auto renderer = std::make_shared<LampRenderer>();
                 cg::gl::LiveLab lab;
                 lab.draw = [&, renderer](const cg::gl::RenderTarget& target,
@@ -110,7 +130,7 @@ int main(int argc, char** argv) {
                     // --pick in the window is a click on the first frame.
                     std::optional<glm::ivec2> click = input.click;
                     if (!haveFrame && pixel) click = pixel;
-                    if (click) {
+                    if (click && canPick) {
                         const uint32_t id = pick(target, click->x, click->y);
                         picked = "picked (" + std::to_string(click->x) + ", " +
                                  std::to_string(click->y) + "): " + partName(id) + " (id " +
@@ -140,21 +160,29 @@ int main(int argc, char** argv) {
                 pickedId = frame.ids[size_t(pixel->y) * size_t(flags.width) + size_t(pixel->x)];
         } else {
             const std::unique_ptr<cg::gl::Context> context = cg::gl::Context::headless();
-            checkTasks();
+            cg::TaskSurvey tasks = surveyTasks();
             const cg::gl::RenderTarget target(flags.width, flags.height, true);
-            const LampRenderer renderer;
-            renderer.draw(target, pose);
-            frame.colour = target.read();
-            if (pixel) pickedId = pick(target, pixel->x, pixel->y);
+            const bool drawn = tasks.attempt("lamp.png", [&] {
+                const LampRenderer renderer;
+                renderer.draw(target, pose);
+                frame.colour = target.read();
+            });
+            if (drawn) save(frame.colour);
+            if (pixel && drawn)
+                tasks.attempt("the part under --pick", [&] {
+                    pickedId = pick(target, pixel->x, pixel->y);
+                    printPick(pickedId);
+                });
+            else if (pixel)
+                tasks.skip("the part under --pick", kDrawing);
+            if (flags.study)
+                tasks.attempt("study.csv and study.png",
+                              [&] { runStudy(out, flags.width, flags.height, flags.quiet); });
+            tasks.finish(); // exit code 2 naming what is left, once the picture is written
+            return;
         }
-        fs::create_directories(out);
-        cg::saveImage(frame.colour, (out / "lamp.png").string());
-        std::printf("wrote %s (%d x %d; yaw %g, shoulder %g, elbow %g, head %g degrees)\n",
-                    (out / "lamp.png").c_str(), flags.width, flags.height, pose.baseYaw,
-                    pose.shoulder, pose.elbow, pose.head);
-        if (pixel)
-            std::printf("pick %d,%d: %s (id %u)\n", pixel->x, pixel->y, partName(pickedId),
-                        pickedId);
+        save(frame.colour);
+        if (pixel) printPick(pickedId);
         if (flags.study) runStudy(out, flags.width, flags.height, flags.quiet);
     });
 }

@@ -4,18 +4,21 @@
 // estimator falls with the number of samples.
 //
 //   tools/labs run 30-monte-carlo                     out/30-monte-carlo/hemispheres.png,
-//   histograms.png tools/labs run 30-monte-carlo -- --samples 1000   estimates from fewer samples
+//                                                     histograms.png
+//   tools/labs run 30-monte-carlo -- --samples 1000   estimates from fewer samples
 //   tools/labs run 30-monte-carlo -- --study          also study.csv and study.png
 #include "cg/cli.h"
 #include "cg/plot.h"
+#include "cg/task_survey.h"
 #include "cg/timing.h"
-#include "cg/todo.h"
 #include "monte_carlo.h"
 #include "pictures.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,13 +27,14 @@ using namespace mc;
 
 namespace {
 
-// Calls each task once on a trivial input, so a starter run lists every unwritten task.
-void checkMonteCarloTasks() {
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws and estimates what the written tasks allow and names the rest.
+cg::TaskSurvey surveyMonteCarloTasks() {
     cg::Rng rng(1);
     const Integrand one = [](double) { return 1.0; };
     const Sampler1D uniform{[](double u) { return u; }, [](double) { return 1.0; }};
     // clang-format off
-    cg::checkTasks("30-monte-carlo", {
+    return cg::TaskSurvey("30-monte-carlo", {
         {"30.1", "the uniform estimator", [&] { estimateUniform(one, 0, 1, 1, rng); }},
         {"30.2", "the power density", [] { powerPdf(1, 0.5); }},
         {"30.2", "sampling the power density", [] { samplePower(1, 0.5); }},
@@ -67,35 +71,59 @@ Sampler1D power(double k) {
     return {[k](double u) { return samplePower(k, u); }, [k](double x) { return powerPdf(k, x); }};
 }
 
-void printEstimates(int n, uint64_t seed) {
+// Each estimate whose tasks are written; the rest are named at the end.
+void printEstimates(int n, uint64_t seed, cg::TaskSurvey& tasks) {
     std::printf("estimates from %d samples each (exact value, then mean +- standard error):\n", n);
     cg::Rng rng(seed);
+    const auto row = [&](const char* what, const std::function<cg::RunningStats()>& estimate,
+                         double exact) {
+        tasks.attempt(std::string("the estimate by ") + what,
+                      [&] { report(what, estimate(), exact); });
+    };
     std::printf(" integral of x^2 over [0, 1] = 1/3\n");
-    report("uniform samples", estimateUniform(kSquare, 0, 1, n, rng), 1.0 / 3);
-    report("importance sampling with p = 2x", estimateImportance(kSquare, power(1), n, rng),
-           1.0 / 3);
-    report("0.2 uniform + 0.8 p = 2x (balance heuristic)",
-           estimateMixture(kSquare, power(0), power(1), 0.2, n, rng), 1.0 / 3);
-    report("importance sampling with p = 3x^2 (exact fit)",
-           estimateImportance(kSquare, power(2), n, rng), 1.0 / 3);
+    row(
+        "uniform samples", [&] { return estimateUniform(kSquare, 0, 1, n, rng); }, 1.0 / 3);
+    row(
+        "importance sampling with p = 2x",
+        [&] { return estimateImportance(kSquare, power(1), n, rng); }, 1.0 / 3);
+    row(
+        "0.2 uniform + 0.8 p = 2x (balance heuristic)",
+        [&] { return estimateMixture(kSquare, power(0), power(1), 0.2, n, rng); }, 1.0 / 3);
+    row(
+        "importance sampling with p = 3x^2 (exact fit)",
+        [&] { return estimateImportance(kSquare, power(2), n, rng); }, 1.0 / 3);
     std::printf(" integral of x^(-3/4) over (0, 1] = 4: a heavy tail\n");
     const Integrand spike = [](double x) { return std::pow(x, -0.75); };
-    report("uniform samples (infinite variance)", estimateUniform(spike, 0, 1, n, rng), 4);
-    report("importance sampling with p ~ x^(-0.7)", estimateImportance(spike, power(-0.7), n, rng),
-           4);
+    row(
+        "uniform samples (infinite variance)", [&] { return estimateUniform(spike, 0, 1, n, rng); },
+        4);
+    row(
+        "importance sampling with p ~ x^(-0.7)",
+        [&] { return estimateImportance(spike, power(-0.7), n, rng); }, 4);
     std::printf(" integral of cos(theta) over the hemisphere = pi\n");
-    cg::RunningStats uniform, cosine;
-    for (int i = 0; i < n; ++i) {
-        const glm::dvec2 u(rng.uniformDouble(), rng.uniformDouble());
-        const glm::dvec3 a = sampleUniformHemisphere(u), b = sampleCosineHemisphere(u);
-        uniform.add(a.z / uniformHemispherePdf(a));
-        cosine.add(b.z / cosineHemispherePdf(b));
-    }
-    report("uniform directions", uniform, M_PI);
-    report("cosine-weighted directions", cosine, M_PI);
-    const long many = 100000000;
-    const double sum = sumSamples(many, [](long) { return 0.1f; });
-    std::printf(" 1e8 samples of 0.1f summed: %.10g (exact %.10g)\n", sum, many * double(0.1f));
+    // Both samplers see the same uniform numbers.
+    const auto directions = [&](glm::dvec3 (*sample)(glm::dvec2),
+                                double (*pdf)(const glm::dvec3&)) {
+        cg::Rng same = rng;
+        cg::RunningStats stats;
+        for (int i = 0; i < n; ++i) {
+            const glm::dvec2 u(same.uniformDouble(), same.uniformDouble());
+            const glm::dvec3 d = sample(u);
+            stats.add(d.z / pdf(d));
+        }
+        return stats;
+    };
+    row(
+        "uniform directions",
+        [&] { return directions(sampleUniformHemisphere, uniformHemispherePdf); }, M_PI);
+    row(
+        "cosine-weighted directions",
+        [&] { return directions(sampleCosineHemisphere, cosineHemispherePdf); }, M_PI);
+    tasks.attempt("the sum of 1e8 samples", [] {
+        const long many = 100000000;
+        const double sum = sumSamples(many, [](long) { return 0.1f; });
+        std::printf(" 1e8 samples of 0.1f summed: %.10g (exact %.10g)\n", sum, many * double(0.1f));
+    });
 }
 
 // ---------------------------------------------------------------- the study
@@ -177,16 +205,21 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     return cg::runMain(app, argc, argv, [&] {
-        checkMonteCarloTasks();
+        cg::TaskSurvey tasks = surveyMonteCarloTasks();
         // Draw everything before writing anything.
-        const cg::Canvas hemispheres = hemispherePicture();
-        const cg::Canvas histograms = histogramPicture();
+        std::optional<cg::Canvas> hemispheres, histograms;
+        tasks.attempt("hemispheres.png", [&] { hemispheres = hemispherePicture(); });
+        tasks.attempt("histograms.png", [&] { histograms = histogramPicture(); });
         const fs::path out(flags.out);
-        hemispheres.savePng((out / "hemispheres.png").string(), kPicturePixelsPerMm);
-        histograms.savePng((out / "histograms.png").string(), kPicturePixelsPerMm);
-        std::printf("wrote %s\nwrote %s\n", (out / "hemispheres.png").c_str(),
-                    (out / "histograms.png").c_str());
-        printEstimates(samples, flags.seed);
-        if (flags.study) runStudy(out, flags.seed);
+        for (auto [canvas, name] : {std::pair{&hemispheres, "hemispheres.png"},
+                                    std::pair{&histograms, "histograms.png"}}) {
+            if (!*canvas) continue;
+            (*canvas)->savePng((out / name).string(), kPicturePixelsPerMm);
+            std::printf("wrote %s\n", (out / name).c_str());
+        }
+        printEstimates(samples, flags.seed, tasks);
+        if (flags.study)
+            tasks.attempt("study.csv and study.png", [&] { runStudy(out, flags.seed); });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
 }

@@ -12,7 +12,7 @@
 
 #include <cg/cli.h>
 #include <cg/error.h>
-#include <cg/todo.h>
+#include <cg/task_survey.h>
 #include <cg/viewer.h>
 #include <cmath>
 #include <cstdio>
@@ -24,13 +24,14 @@ using namespace lab32;
 
 namespace {
 
-// Stops with the list of unwritten tasks before rendering anything half-made.
-void checkTasks(const Tracer& tracer) {
+// Which tasks are written: the driver renders each picture whose tasks are written (a render
+// that reaches an unwritten one is left out, never half-made) and names the rest.
+cg::TaskSurvey surveyTasks(const Tracer& tracer) {
     const glm::dvec3 n(0, 0, 1);
     cg::Rng rng(1);
     const Lights& lights = tracer.lights();
     // clang-format off
-    cg::checkTasks("32-path-tracer", {
+    return cg::TaskSurvey("32-path-tracer", {
         {"32.1", "uniform hemisphere sampling", [&] { sampleUniformHemisphere(n, 0.5, 0.5); }},
         {"32.1", "cosine hemisphere sampling", [&] { sampleCosineHemisphere(n, 0.5, 0.5); }},
         {"32.1", "hemisphere densities", [&] { hemispherePdf(Sampler::Cosine, n, n); }},
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
     return cg::runMain(app, argc, argv, [&] {
         const cg::Scene scene = cg::loadScene(flags.scene, labSceneFeatures());
         const Tracer tracer(scene);
-        checkTasks(tracer);
+        cg::TaskSurvey tasks = surveyTasks(tracer);
         if (tracer.lights().triangles.empty())
             std::fprintf(stderr,
                          "note: %s has no emissive material, so the picture is the "
@@ -95,47 +96,54 @@ int main(int argc, char** argv) {
         o.strategy = strategies.at(strategyName);
         o.quiet = flags.quiet;
         cg::ImageEstimate e;
-        if (flags.window) {
-            cg::showWhileRendering("32-path-tracer", o.width, o.height, [&](cg::ViewerSink& sink) {
-                sink.setTileCount(((o.width + 15) / 16) * ((o.height + 15) / 16));
-                RenderOptions shown = o;
-                shown.tileDone = [&](const cg::Image& image, const cg::Tile& tile) {
-                    sink.tileDone(image, tile);
-                };
-                e = render(tracer, shown);
-            });
-        } else {
-            e = render(tracer, o);
-        }
+        const bool rendered = tasks.attempt("cornell.png", [&] {
+            if (flags.window) {
+                cg::showWhileRendering(
+                    "32-path-tracer", o.width, o.height, [&](cg::ViewerSink& sink) {
+                        sink.setTileCount(((o.width + 15) / 16) * ((o.height + 15) / 16));
+                        RenderOptions shown = o;
+                        shown.tileDone = [&](const cg::Image& image, const cg::Tile& tile) {
+                            sink.tileDone(image, tile);
+                        };
+                        e = render(tracer, shown);
+                    });
+            } else {
+                e = render(tracer, o);
+            }
+        });
         const fs::path out(flags.out);
         fs::create_directories(out);
-        cg::saveImage(e.mean, (out / "cornell.png").string());
-        cg::saveEstimate(e, (out / "cornell").string());
-        double mean = 0, var = 0;
-        for (size_t i = 0; i < e.mean.data.size(); ++i) {
-            mean += e.mean.data[i];
-            var += e.variance.data[i];
+        if (rendered) {
+            cg::saveImage(e.mean, (out / "cornell.png").string());
+            cg::saveEstimate(e, (out / "cornell").string());
+            double mean = 0, var = 0;
+            for (size_t i = 0; i < e.mean.data.size(); ++i) {
+                mean += e.mean.data[i];
+                var += e.variance.data[i];
+            }
+            const double n = double(e.mean.data.size());
+            std::printf("wrote %s (and cornell.exr, cornell.var.exr: the mean and its variance)\n",
+                        (out / "cornell.png").c_str());
+            if (o.spp > 1)
+                std::printf("%dx%d at %d paths per pixel (%s): mean radiance %.4f, standard "
+                            "error %.2g (%.2f%%)\n",
+                            o.width, o.height, o.spp, strategyName.c_str(), mean / n,
+                            std::sqrt(var) / n, 100.0 * std::sqrt(var) / mean);
+            else
+                std::printf("%dx%d at 1 path per pixel (%s): mean radiance %.4f (one path per "
+                            "pixel measures no variance: use --spp 2 or more)\n",
+                            o.width, o.height, strategyName.c_str(), mean / n);
         }
-        const double n = double(e.mean.data.size());
-        std::printf("wrote %s (and cornell.exr, cornell.var.exr: the mean and its variance)\n",
-                    (out / "cornell.png").c_str());
-        if (o.spp > 1)
-            std::printf("%dx%d at %d paths per pixel (%s): mean radiance %.4f, standard error "
-                        "%.2g (%.2f%%)\n",
-                        o.width, o.height, o.spp, strategyName.c_str(), mean / n,
-                        std::sqrt(var) / n, 100.0 * std::sqrt(var) / mean);
-        else
-            std::printf("%dx%d at 1 path per pixel (%s): mean radiance %.4f (one path per pixel "
-                        "measures no variance: use --spp 2 or more)\n",
-                        o.width, o.height, strategyName.c_str(), mean / n);
-        if (photons > 0) {
-            cg::Rng photonRng(flags.seed, 32);
-            const PhotonMap map(tracePhotons(tracer, photons, photonRng), radius);
-            const cg::ImageEstimate p = renderPhotons(tracer, map, o);
-            cg::saveImage(p.mean, (out / "photons.png").string());
-            std::printf("wrote %s: %zu photons stored from %d traced, radius %g m\n",
-                        (out / "photons.png").c_str(), map.size(), photons, radius);
-        }
+        if (photons > 0)
+            tasks.attempt("photons.png", [&] {
+                cg::Rng photonRng(flags.seed, 32);
+                const PhotonMap map(tracePhotons(tracer, photons, photonRng), radius);
+                const cg::ImageEstimate p = renderPhotons(tracer, map, o);
+                cg::saveImage(p.mean, (out / "photons.png").string());
+                std::printf("wrote %s: %zu photons stored from %d traced, radius %g m\n",
+                            (out / "photons.png").c_str(), map.size(), photons, radius);
+            });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
         if (flags.study) runStudy(scene, out, flags.quiet);
     });
 }

@@ -12,8 +12,9 @@
 #include <algorithm>
 #include <cg/cli.h>
 #include <cg/error.h>
+#include <cg/gl.h>
 #include <cg/gl_live.h>
-#include <cg/todo.h>
+#include <cg/task_survey.h>
 #include <cmath>
 #include <cstdio>
 #include <epoxy/gl.h>
@@ -47,40 +48,62 @@ struct Run {
     bool quiet;
 };
 
-// What stopped some pictures: the first shader that does not compile, and the first not
-// written yet. main throws them once the others are drawn (exit 1, then 2: cg::runMain).
+// What stopped some pictures: the first shader that does not compile, and the tasks not written
+// yet. main reports them once the others are drawn (exit 1, then 2: cg::runMain).
 struct Problems {
     std::optional<cg::InputError> broken;
-    std::optional<cg::NotImplemented> todo;
+    std::optional<cg::TaskSurvey> tasks;
 };
 
+// Which tasks are written: Task 33.1 (every picture needs its matrices) and each shader's files.
+cg::TaskSurvey surveyTasks() {
+    std::vector<cg::TaskProbe> probes = {
+        {"33.1", "the normal matrix", [] { normalMatrix(glm::mat4(1)); }},
+        {"33.1", "eye to world", [] { eyeToWorld(glm::mat4(1)); }}};
+    for (const ShaderInfo& s : shaderList())
+        probes.push_back(
+            {s.task, std::string(s.name) + " (" + s.vertex + ", " + s.fragment + ")", [&s] {
+                 cg::gl::throwIfTodo(cg::gl::labShader(s.vertex));
+                 cg::gl::throwIfTodo(cg::gl::labShader(s.fragment));
+             }});
+    return cg::TaskSurvey("33-shaders", probes);
+}
+
 // Draws and writes each picture. A shader not yet written, or one that does not compile, is
-// listed and the others drawn.
+// listed and the others drawn; the sheet has a black pane for each.
 Problems writePictures(Renderer& renderer, const Run& run) {
     Problems problems;
-    // Task 33.1 first: every picture needs its matrices.
-    cg::checkTasks("33-shaders", {{"33.1", "the normal matrix", [] { normalMatrix(glm::mat4(1)); }},
-                                  {"33.1", "eye to world", [] { eyeToWorld(glm::mat4(1)); }}});
+    problems.tasks = surveyTasks();
+    cg::TaskSurvey& tasks = *problems.tasks;
+    if (!tasks.written({"33.1"})) {
+        for (Shader s : run.shaders)
+            tasks.skip(std::string(info(s).name) + ".png", {"33.1"});
+        if (run.shaders.size() == shaderList().size()) tasks.skip("shaders.png", {"33.1"});
+        return problems;
+    }
     fs::create_directories(run.out);
     const cg::gl::RenderTarget target(run.width, run.height);
     std::vector<cg::Image> pictures;
+    bool all = true;
     for (Shader s : run.shaders) {
         const ShaderInfo& i = info(s);
+        const std::string name = std::string(i.name) + ".png";
+        bool drawn = false;
         try {
-            renderer.draw(target, s, run.params);
-            pictures.push_back(target.read());
-        } catch (const cg::NotImplemented& e) {
-            std::fprintf(stderr, "  Task %s %s: %s\n", i.task, i.name, e.what());
-            if (!problems.todo) problems.todo = e;
-            pictures.emplace_back(run.width, run.height, 3); // black on the sheet
-            continue;
+            drawn = tasks.attempt(name, [&] {
+                renderer.draw(target, s, run.params);
+                pictures.push_back(target.read());
+            });
         } catch (const cg::InputError& e) { // a shader that does not compile: the others still
             std::fprintf(stderr, "  Task %s %s: %s\n", i.task, i.name, e.what());
             if (!problems.broken) problems.broken = e;
-            pictures.emplace_back(run.width, run.height, 3);
+        }
+        if (!drawn) {
+            all = false;
+            pictures.emplace_back(run.width, run.height, 3); // black on the sheet
             continue;
         }
-        const fs::path file = run.out / (std::string(i.name) + ".png");
+        const fs::path file = run.out / name;
         cg::saveImage(pictures.back(), file.string());
         if (!run.quiet) {
             const double ms = 1e3 * frameSeconds(renderer, target, s, run.params, 5);
@@ -90,7 +113,9 @@ Problems writePictures(Renderer& renderer, const Run& run) {
     }
     if (run.shaders.size() == shaderList().size()) {
         cg::saveImage(sheet(pictures), (run.out / "shaders.png").string());
-        if (!run.quiet) std::printf("wrote %s\n", (run.out / "shaders.png").c_str());
+        if (!run.quiet)
+            std::printf("wrote %s%s\n", (run.out / "shaders.png").c_str(),
+                        all ? "" : " (a black pane for each picture left out)");
     }
     return problems;
 }
@@ -173,6 +198,6 @@ int main(int argc, char** argv) {
             if (flags.study) runStudy(renderer, run.params, run.out, flags.quiet);
         }
         if (problems.broken) throw *problems.broken;
-        if (problems.todo) throw *problems.todo;
+        if (problems.tasks) problems.tasks->finish(); // exit code 2 naming what is left
     });
 }

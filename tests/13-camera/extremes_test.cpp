@@ -1,6 +1,7 @@
-// Lab 13-camera at the edges of its domain (handouts/README.md: near 1e-4 with far 1e4, fields of view near
-// 0 and near 180 degrees, an up vector along the view direction) and on bad input (values no
-// camera has, malformed scene files, a wrong flag). Each test names the failure it guards against.
+// Lab 13-camera at the edges of its domain (handouts/README.md: near 1e-4 with far 1e4, fields of
+// view near 0 and near 180 degrees, an up vector along the view direction) and on bad input (values
+// no camera has, malformed scene files, a wrong flag). Each test names the failure it guards
+// against.
 #include "support.h"
 #include <algorithm>
 #include <limits>
@@ -17,8 +18,12 @@ const LD kPiL = 3.141592653589793238462643383279502884L;
 
 // The reference for perspective z, in long double and in the textbook form (f + n)/(f - n) -
 // 2 f n / ((f - n) d): long double has 11 more bits than double, enough for these checks.
-LD ndcDepthL(LD d, LD n, LD f) { return (f + n) / (f - n) - 2 * f * n / ((f - n) * d); }
-LD distanceL(LD z, LD n, LD f) { return 2 * f * n / ((f + n) - z * (f - n)); }
+LD ndcDepthL(LD d, LD n, LD f) {
+    return (f + n) / (f - n) - 2 * f * n / ((f - n) * d);
+}
+LD distanceL(LD z, LD n, LD f) {
+    return 2 * f * n / ((f + n) - z * (f - n));
+}
 LD cotDegL(LD degrees) {
     const LD half = degrees * kPiL / 360;
     return std::cos(half) / std::sin(half);
@@ -105,7 +110,8 @@ TEST(Extremes, Task1_UpAlmostAlongTheViewStillMakesACamera) {
     const glm::dmat3 r(m);
     const glm::dmat3 e = glm::transpose(r) * r - glm::dmat3(1.0);
     for (int c = 0; c < 3; ++c)
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[c][k], 0.0, 1e-9) << "axes not orthonormal";
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(e[c][k], 0.0, 1e-9) << "axes not orthonormal";
     EXPECT_NEAR(glm::length(camtest::toNdc(m, eye)), 0.0, 1e-12);
     // up leans towards +x, so +x is up in the picture: camera y of (1, 0, 0) is ~1
     EXPECT_NEAR(camtest::toNdc(m, {1, 5, 0}).y, 1.0, 1e-9);
@@ -123,12 +129,17 @@ TEST(BadInput, Task1_UpAlongTheViewIsAnErrorNotNaN) {
 }
 
 TEST(BadInput, Task1_NoViewDirectionOrNoUpIsAnError) {
-    expectRefused([] { worldToCamera({1, 2, 3}, {1, 2, 3}, {0, 1, 0}); }, "same point",
-                  "eye == target: there is no view direction");
-    expectRefused([] { worldToCamera({0, 0, 5}, {0, 0, 0}, {0, 0, 0}); }, "zero",
-                  "up = 0 says nothing about up");
-    expectRefused([] { worldToCamera({0, 0, kNaN}, {0, 0, 0}, {0, 1, 0}); }, "finite",
-                  "a NaN eye");
+    expectRefused(
+        [] {
+            worldToCamera({1, 2, 3}, {1, 2, 3}, {0, 1, 0});
+        },
+        "same point", "eye == target: there is no view direction");
+    expectRefused(
+        [] {
+            worldToCamera({0, 0, 5}, {0, 0, 0}, {0, 0, 0});
+        },
+        "zero", "up = 0 says nothing about up");
+    expectRefused([] { worldToCamera({0, 0, kNaN}, {0, 0, 0}, {0, 1, 0}); }, "finite", "a NaN eye");
 }
 
 // Guards against: accepting a field of view of exactly 0 or 180 degrees (cot 0 is infinite,
@@ -136,8 +147,9 @@ TEST(BadInput, Task1_NoViewDirectionOrNoUpIsAnError) {
 TEST(BadInput, Task2_FovOf0Or180IsAnError) {
     for (double fov : {0.0, 180.0, -10.0, 200.0, kNaN, kInf})
         expectRefused([fov] { perspective(fov, 1, 0.1, 10); }, "field of view",
-                      "fov " + std::to_string(fov) + ": a perspective field of view is strictly "
-                      "between 0 and 180 degrees");
+                      "fov " + std::to_string(fov) +
+                          ": a perspective field of view is strictly "
+                          "between 0 and 180 degrees");
 }
 
 TEST(BadInput, Task2_NearAndFarMustBeOrdered) {
@@ -173,8 +185,8 @@ TEST(BadInput, Task4_FovOutOfRangeIsAnError) {
 namespace {
 const std::string kModel = "vertex 0 0 0\nvertex 1 0 0\nedge 0 1\n";
 std::string view(const std::string& name, const std::string& fov, const std::string& up) {
-    return "view " + name + "\n  projection perspective\n  eye 0 5 0\n  target 0 0 0\n  up " +
-           up + "\n  fovy " + fov + "\n  near 0.1\n  far 10\nend\n";
+    return "view " + name + "\n  projection perspective\n  eye 0 5 0\n  target 0 0 0\n  up " + up +
+           "\n  fovy " + fov + "\n  near 0.1\n  far 10\nend\n";
 }
 // Parses `text` as bad.txt; expects cg::InputError starting "bad.txt:<line>: ", with `what`.
 void expectBadScene(const std::string& text, int line, const std::string& what) {
@@ -212,15 +224,14 @@ struct BadRun {
     std::string err;
     bool wroteNothing;
 };
-BadRun runOnScene(const std::string& text, const std::string& extra = "") {
+BadRun runOnScene(const std::string& text) {
     const fs::path dir = fs::temp_directory_path() / ("camera-bad-" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir / "out");
     std::ofstream(dir / "bad.txt") << text;
     BadRun r;
-    r.rc = camtest::runLabDriver("--scene " + (dir / "bad.txt").string() + " --out " +
-                                  (dir / "out").string() + " " + extra,
-                              r.err);
+    r.rc = camtest::runLabDriver(
+        "--scene " + (dir / "bad.txt").string() + " --out " + (dir / "out").string(), r.err);
     r.wroteNothing = fs::is_empty(dir / "out");
     fs::remove_all(dir);
     return r;
@@ -233,18 +244,9 @@ void expectOneLineError(const BadRun& r, const std::string& words) {
 }
 } // namespace
 
-// Guards against: a malformed file producing pictures, a crash, or half-written output.
-TEST(BadInput, Task6_DriverRejectsAMalformedSceneWithOneLineAndNoOutput) {
-    expectOneLineError(runOnScene("vertex 0 0 0\nvertex 1 x 0\n" + view("v", "60", "0 0 -1")),
-                       "bad.txt:2: 'x' is not a finite number");
-}
-
+// Guards against: a view your Task 13.6 refuses (a 180 degree field of view) producing pictures, a
+// crash, or half-written output. (The driver's own checks of the file, a malformed number or an
+// unknown --view, are given code: tests/13-camera/bad/ holds them, in no rubric.)
 TEST(BadInput, Task6_DriverRejectsFov180WithOneLineAndNoOutput) {
     expectOneLineError(runOnScene(kModel + view("v", "180", "0 0 -1")), "bad.txt:4: view 'v'");
-}
-
-// Guards against: a wrong --view silently drawing nothing (or everything).
-TEST(BadInput, Task6_DriverRejectsAnUnknownViewName) {
-    expectOneLineError(runOnScene(kModel + view("v", "60", "0 0 -1"), "--view nosuch"),
-                       "no view named 'nosuch'");
 }

@@ -30,16 +30,12 @@ private:
 
 namespace cg {
 
-// One task of a lab and a call that exercises it (a probe), for checkTasks.
+// One task of a lab and a call that exercises it (a probe), for cg::TaskSurvey
+// (cg/task_survey.h), which every driver uses to draw what the written tasks allow.
 struct TaskProbe {
     std::string id;    // "03.1"
     std::string title; // "project onto the picture plane"
     std::function<void()> probe;
 };
-
-// Calls every probe. If any throws NotImplemented, prints one line per task to stderr
-// ("  Task 03.1 project onto the picture plane: not implemented (labs/...:41)" or "written")
-// and throws the first NotImplemented, so a driver stops before drawing a wrong picture.
-void checkTasks(const std::string& lab, const std::vector<TaskProbe>& tasks);
 
 } // namespace cg
