@@ -453,6 +453,9 @@ def cmd_refs(args):
                 shutil.copyfile(new, pics / new.name)
         for src, name in mistakes:
             shutil.copyfile(src, pics / "mistakes" / name)
+        if mistakes:  # what the grader names when a submission's picture matches one of them
+            (pics / "mistakes" / "mistakes.json").write_text(mistake_notes_text(lab["id"]),
+                                                            encoding="utf-8")
         say(f"handout pictures: {pics} ({len(mistakes)} pictures of mistakes)")
     else:
         say("nothing changed in tests/; look at the review page, then rerun with --accept")
@@ -592,6 +595,36 @@ def catalogue_problems(lab_id, binary):
     return problems
 
 
+def mistake_notes(lab_id):
+    """What the grader says when a picture matches a mistake's picture: each mutant's 'Mutant:'
+    line (what the mistake is, in the words of the one who planted it). Kept beside the
+    pictures in handouts/images/<lab>/mistakes/mistakes.json, which the student release has
+    (the mutants it has not)."""
+    notes = {}
+    for patch in sorted((ROOT / "tests" / lab_id / "mutants").glob("*.patch")):
+        says = next((line.split(": ", 1)[1].strip()
+                     for line in patch.read_text(encoding="utf-8").splitlines()[:5]
+                     if line.startswith("Mutant: ")), patch.stem)
+        notes[patch.stem] = says
+    return notes
+
+
+def mistake_notes_text(lab_id):
+    return json.dumps(mistake_notes(lab_id), indent=1, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def mistake_problems(lab_id):
+    """How the committed mistakes.json differs from the mutants' headers."""
+    home = ROOT / "handouts" / "images" / lab_id / "mistakes" / "mistakes.json"
+    if not any(home.parent.glob("*.png")):
+        return []
+    have = home.read_text(encoding="utf-8") if home.exists() else None
+    if have != mistake_notes_text(lab_id):
+        return [f"{home.relative_to(ROOT)}: not what the mutants' headers say (tools/labs refs "
+                f"{lab_id} --accept rewrites it)"]
+    return []
+
+
 def write_catalogues(lab_id, binary):
     for side, checks in image_catalogue(binary).items():
         home = catalogue_home(lab_id, side)
@@ -701,7 +734,7 @@ def cmd_meta(args):
                                    capture_output=True, text=True)
                 if r.returncode != 0:
                     problems.append(f"{n}: drifted from the solution: {r.stdout.strip()}")
-        problems += catalogue_problems(args.lab, args.binary)
+        problems += catalogue_problems(args.lab, args.binary) + mistake_problems(args.lab)
         for p in problems:
             print("  " + p)
         write_meta(args, "references", args.lab, not problems and bool(made),
@@ -844,7 +877,7 @@ def meta_citations(args):
 
 def hostile_header(patch):
     """A hostile patch's header: 'Key: value' lines before the first blank line (Hostile, Zero,
-    Reason; optionally Timeout, Memory, Settle, Secret and Cause). See
+    Reason; optionally Timeout, Memory, Settle, Secret, Cause and Mistake). See
     tests/grader/hostile/README.md."""
     head = {}
     for line in patch.read_text(encoding="utf-8").splitlines():
@@ -921,6 +954,15 @@ def meta_hostile(args):
             if not c["passed"] and not c["reason"].startswith(f"fails because Task {cause}'s"):
                 problems.append(f"{c['test']} (Task {t['id']}) does not name Task {cause} as "
                                 f"the cause: {c['reason'][:160]}")
+    mistake = head.get("Mistake")  # a known mistake's picture some failed picture matches
+    if mistake:
+        named = [c for t in report["tasks"] for c in t["checks"]
+                 if not c["passed"] and "It matches the picture of a known mistake "
+                 f"(handouts/images/{lab['id']}/mistakes/{mistake}-" in c["reason"]]
+        if not named:
+            problems.append(f"no failed picture is named as the known mistake {mistake}")
+        else:
+            print(f"  named as the known mistake: {named[0]['test']}: {named[0]['reason'][-200:]}")
     for t in report["tasks"] if not cause else []:
         said = t["status"] + " " + " ".join(c["reason"] for c in t["checks"])
         if t["id"] in zero:

@@ -67,7 +67,8 @@ TEST(Extremes, Task2_TinyAndSliverTrianglesAtGrazingIncidenceAreHit) {
 // infinite distances and weights).
 TEST(Extremes, Task2_DegenerateTrianglesAreNeverHit) {
     const Ray<double> r{{0.25, 0.0, 1}, {0, 0, -1}};
-    EXPECT_FALSE(intersectTriangle(r, glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0.5, 0, 0)))
+    EXPECT_FALSE(
+        intersectTriangle(r, glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0.5, 0, 0)))
         << "three collinear points";
     EXPECT_FALSE(intersectTriangle(r, glm::dvec3(0.25, 0, 0), glm::dvec3(0.25, 0, 0),
                                    glm::dvec3(0.25, 0, 0)))
@@ -91,8 +92,8 @@ TEST(Extremes, Task4_NoSelfShadowingFarFromTheOrigin) {
                 const auto h = closestHit(s, eyeRay(cam, 32, 32, x + 0.5, y + 0.5));
                 if (!h) continue;
                 const cg::Triangle& t = s.triangles[size_t(h->triangle)];
-                const glm::dvec3 p = h->weights.x * t.p[0] + h->weights.y * t.p[1] +
-                                     h->weights.z * t.p[2];
+                const glm::dvec3 p =
+                    h->weights.x * t.p[0] + h->weights.y * t.p[1] + h->weights.z * t.p[2];
                 glm::dvec3 n = glm::normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
                 if (glm::dot(n, light - p) <= 0) continue; // faces away from the light
                 ++hits;
@@ -116,8 +117,8 @@ TEST(Extremes, Task3_GrazingAndCoincidentLightsStayFiniteAndNonNegative) {
         l.position = pos;
         const glm::vec3 L = shadePointLight(l, m, {0, 0, 0}, {0, 0, 1}, {-1, 0, 1e-9});
         for (int c = 0; c < 3; ++c) {
-            EXPECT_TRUE(std::isfinite(L[c]) && L[c] >= 0.0f) << "light at " << pos.x << ", "
-                                                             << pos.z << ": " << L[c];
+            EXPECT_TRUE(std::isfinite(L[c]) && L[c] >= 0.0f)
+                << "light at " << pos.x << ", " << pos.z << ": " << L[c];
         }
     }
 }
@@ -130,7 +131,8 @@ void expectCoveredOnce(const std::vector<std::array<ScreenVertex, 3>>& mesh, int
     for (const auto& t : mesh) {
         fb.clear();
         rasterizeTriangle(t, 0, fb);
-        for (size_t i = 0; i < count.size(); ++i) count[i] += fb.triangle[i] == 0;
+        for (size_t i = 0; i < count.size(); ++i)
+            count[i] += fb.triangle[i] == 0;
     }
     int holes = 0, doubles = 0;
     for (int c : count) {
@@ -138,9 +140,10 @@ void expectCoveredOnce(const std::vector<std::array<ScreenVertex, 3>>& mesh, int
         doubles += c > 1;
     }
     EXPECT_EQ(holes, 0) << what << ": pixels no triangle covers (cracks along shared edges)";
-    EXPECT_EQ(doubles, 0) << what << ": pixels covered twice; on a shared edge the top-left "
-                                     "rule gives a pixel centre to exactly one triangle "
-                                     "(Task 15.5; Pineda 1988)";
+    EXPECT_EQ(doubles, 0) << what
+                          << ": pixels covered twice; on a shared edge the top-left "
+                             "rule gives a pixel centre to exactly one triangle "
+                             "(Task 15.5; Pineda 1988)";
 }
 
 // A grid of (n + 1)^2 vertices over [-4, w + 4] x [-4, h + 4], each quad split in two; with
@@ -180,7 +183,8 @@ TEST(Extremes, Task7_SharedEdgesCoverEveryPixelExactlyOnce) {
     const glm::dvec2 c{20.5, 20.5};
     const int spokes = 64;
     for (int k = 0; k < spokes; ++k) {
-        const double a0 = 2 * std::numbers::pi * k / spokes, a1 = 2 * std::numbers::pi * (k + 1) / spokes;
+        const double a0 = 2 * std::numbers::pi * k / spokes,
+                     a1 = 2 * std::numbers::pi * (k + 1) / spokes;
         auto rim = [&](double a) { return c + 60.0 * glm::dvec2(std::cos(a), std::sin(a)); };
         const glm::dvec2 p0 = k == 0 ? rim(a0) : fan.back()[2].position; // shared exactly
         fan.push_back({ScreenVertex{c, 0.5, 1, {}}, ScreenVertex{p0, 0.5, 1, {}},
@@ -193,10 +197,13 @@ TEST(Extremes, Task7_SharedEdgesCoverEveryPixelExactlyOnce) {
 TEST(Extremes, Task7_DegenerateTrianglesCoverNothing) {
     FrameBuffers fb(16, 16);
     rasterizeTriangle({ScreenVertex{{1.5, 1.5}, 0, 1, {}}, ScreenVertex{{8.5, 8.5}, 0, 1, {}},
-                       ScreenVertex{{12.5, 12.5}, 0, 1, {}}}, 1, fb);
+                       ScreenVertex{{12.5, 12.5}, 0, 1, {}}},
+                      1, fb);
     rasterizeTriangle({ScreenVertex{{4.5, 4.5}, 0, 1, {}}, ScreenVertex{{4.5, 4.5}, 0, 1, {}},
-                       ScreenVertex{{4.5, 4.5}, 0, 1, {}}}, 2, fb);
-    for (int32_t id : fb.triangle) EXPECT_EQ(id, -1);
+                       ScreenVertex{{4.5, 4.5}, 0, 1, {}}},
+                      2, fb);
+    for (int32_t id : fb.triangle)
+        EXPECT_EQ(id, -1);
 }
 
 // A scene built to hurt: a floor through the eye's position that runs far behind it, a
@@ -210,17 +217,20 @@ cg::Scene tortureScene() {
     s.lights.push_back({{0.5, 3, -1}, glm::vec3(300.0f)});
     auto tri = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
         cg::Triangle t;
-        t.p[0] = a; t.p[1] = b; t.p[2] = c;
+        t.p[0] = a;
+        t.p[1] = b;
+        t.p[2] = c;
         const glm::dvec3 n = glm::cross(b - a, c - a);
-        for (auto& nk : t.n) nk = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0, 1, 0);
+        for (auto& nk : t.n)
+            nk = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0, 1, 0);
         s.triangles.push_back(t);
     };
     tri({-50, 0, 50}, {50, 0, 50}, {50, 0, -50}); // the floor, from behind the eye to far ahead
     tri({-50, 0, 50}, {50, 0, -50}, {-50, 0, -50});
-    tri({-1, 0.5, 2}, {1, 0.5, 2}, {0, 2, 2});       // behind the eye
+    tri({-1, 0.5, 2}, {1, 0.5, 2}, {0, 2, 2});              // behind the eye
     tri({-0.3, 0.6, 0.5}, {0.3, 0.6, -3}, {-0.4, 1.3, -2}); // crosses the near plane
-    tri({0, 1, -2}, {1, 1, -2}, {2, 1, -2});           // collinear
-    tri({0.2, 0.7, -1}, {0.2, 0.7, -1}, {0.2, 0.7, -1}); // a point
+    tri({0, 1, -2}, {1, 1, -2}, {2, 1, -2});                // collinear
+    tri({0.2, 0.7, -1}, {0.2, 0.7, -1}, {0.2, 0.7, -1});    // a point
     return s;
 }
 
@@ -236,9 +246,22 @@ TEST(Extremes, Task6_TrianglesThroughTheNearPlaneAndBehindTheEye) {
     agree.maxFailFraction = 0.002;
     agree.hardCap = 1.0;
     const cg::CompareResult r = cg::compareImages(cast, raster, agree);
-    EXPECT_TRUE(r.passed) << r.failingPixels << " of " << r.totalPixels
-                          << " pixels differ between ray casting and rasterization: clip in "
-                             "homogeneous coordinates before dividing by w (§15.6.3)";
+    if (r.passed) return;
+    // The evidence for a clipping mistake: the two agree where no triangle crosses the near
+    // plane (the default scene) and disagree only here.
+    const cg::Scene plain = defaultScene();
+    const bool agreeElsewhere =
+        cg::compareImages(renderRaycast(plain, o), renderRaster(plain, o), agree).passed;
+    ADD_FAILURE() << r.failingPixels << " of " << r.totalPixels
+                  << " pixels differ between ray casting and rasterization of triangles through "
+                     "the near plane and behind the eye"
+                  << (agreeElsewhere
+                          ? "; on the default scene, where none crosses the near plane, they "
+                            "agree: clip in homogeneous coordinates before dividing by w "
+                            "(§15.6.3)"
+                          : "; they disagree on the default scene too, where none crosses the "
+                            "near plane, so the cause is not the clipper: see what "
+                            "Images.Task8_RasterAgreesWithRaycast says");
 }
 
 // Guards against: drawing what lies between the eye and the near plane (fragments with z / w
@@ -265,9 +288,11 @@ TEST(Extremes, Task6_NothingNearerThanTheNearPlaneIsDrawn) {
 TEST(Extremes, Task8_NoNanOrInfinitePixels) {
     const cg::Scene s = tortureScene();
     for (bool raster : {false, true}) {
-        const cg::Image image = raster ? renderRaster(s, small(true)) : renderRaycast(s, small(true));
+        const cg::Image image =
+            raster ? renderRaster(s, small(true)) : renderRaycast(s, small(true));
         long bad = 0;
-        for (float v : image.data) bad += !std::isfinite(v);
+        for (float v : image.data)
+            bad += !std::isfinite(v);
         EXPECT_EQ(bad, 0) << (raster ? "rasterizer" : "ray caster");
     }
 }

@@ -49,8 +49,10 @@ TEST(Images, Task8_RasterAgreesWithRaycast) {
     const cg::CompareResult r = cg::compareImages(cast, raster, agree);
     EXPECT_TRUE(r.passed) << "the rasterizer and the ray caster disagree on " << r.failingPixels
                           << " of " << r.totalPixels
-                          << " pixels: compare raster.png with raycast.png; weights that are not "
-                             "perspective-correct shade the wrong points (§15.6.4)";
+                          << " pixels: compare raster.png with raycast.png, where they differ "
+                             "says which is wrong (weights that are not perspective-correct shade "
+                             "the wrong points across a surface, §15.6.4; a mistake in the eye "
+                             "rays moves the whole ray-cast picture, §15.4.1)";
 }
 
 } // namespace

@@ -633,10 +633,23 @@ class ImageJudge:
     against the references, with the catalogue's thresholds, outside the sandbox: all of them
     in one cg-compare process at the end."""
 
-    def __init__(self, compare, root, limits):
+    def __init__(self, compare, root, limits, lab_id=None):
         self.compare, self.root, self.limits = compare, root, limits
         self.jobs = []  # (record, argv or None)
         self.verdicts = []  # (test's records, catalogue entries, directory)
+        # The pictures of known mistakes (the mutants', made by `tools/labs refs --accept`), and
+        # what each mistake is: a failed picture that matches one is named by it, evidence
+        # where the test's own hint can only guess.
+        self.mistakes_dir = root / "handouts" / "images" / (lab_id or "") / "mistakes"
+        self.mistakes = {}
+        notes = self.mistakes_dir / "mistakes.json"
+        if lab_id and notes.is_file():
+            try:
+                self.mistakes = {str(k): str(v) for k, v in
+                                 json.loads(notes.read_text(encoding="utf-8")).items()}
+            except (json.JSONDecodeError, AttributeError):
+                self.mistakes = {}  # no names for mistakes: the hints still stand
+        self.mistake_jobs = []  # (record, what the mistake is, its picture, argv)
 
     def add(self, test, checks, art):
         """Queues `test`'s checks; returns a handle for reason(handle) once run() has run."""
@@ -646,6 +659,7 @@ class ImageJudge:
         for c in checks:
             d = tdir / c["image"]
             d.mkdir(parents=True, exist_ok=True)
+            mistakes = []  # (what the mistake is, its picture, the comparison against it)
             wrote.discard(c["image"])
             ref = self.root / c["ref"]
             if c["kind"] == "estimate":
@@ -660,6 +674,10 @@ class ImageJudge:
                         repr(c["hard_cap"]), "--diff", d / "diff.png"]
                 if ref.is_file():
                     shutil.copyfile(ref, d / "reference.png")
+                for mutant, says in sorted(self.mistakes.items()):
+                    pic = self.mistakes_dir / f"{mutant}-{Path(c['ref']).name}"
+                    if have and pic.is_file():
+                        mistakes.append((says, pic, argv[:8]))  # the same thresholds, no diff
             # The hint (the likely mistake, the section to reread) is the test's own words,
             # as its process wrote them: advice, not a verdict.
             hint = d / "hint.txt"
@@ -670,6 +688,7 @@ class ImageJudge:
                    "picture": "z.png" if c["kind"] == "estimate" else "diff.png"}
             records.append(rec)
             self.jobs.append((rec, [str(x) for x in argv] if have else None))
+            self.mistake_jobs += [(rec, says, pic, [pic] + a[1:]) for says, pic, a in mistakes]
         for extra in sorted(wrote):
             records.append({"name": extra, "passed": False, "dir": str(tdir / extra),
                             "metric": "the grader has no record of this image check (the "
@@ -681,7 +700,10 @@ class ImageJudge:
         todo = [(rec, argv) for rec, argv in self.jobs if argv]
         if not todo:
             return
+        mistakes = [(rec, says, pic, [str(x) for x in argv])
+                    for rec, says, pic, argv in self.mistake_jobs]
         lines = "".join("\t".join(argv) + "\n" for _, argv in todo)
+        lines += "".join("\t".join(argv) + "\n" for _, _, _, argv in mistakes)
         try:
             r = subprocess.run([str(self.compare), "--batch"], input=lines, capture_output=True,
                                text=True, timeout=60 + 10 * len(todo),
@@ -697,21 +719,32 @@ class ImageJudge:
             rec["passed"] = code == "0"
             verdict = verdict.split(": ", 1)[1] if ": " in verdict else verdict
             rec["metric"] = ("the picture cannot be read: " + verdict) if code == "2" else verdict
+        for i, (rec, says, pic, _) in enumerate(mistakes, start=len(todo)):
+            if (not rec["passed"] and "mistake" not in rec and i < len(answers)
+                    and answers[i].startswith("0\t")):
+                rec["mistake"] = (says, pic)
         for rec, _ in self.jobs:
             Path(rec["dir"]).mkdir(parents=True, exist_ok=True)
             (Path(rec["dir"]) / "compare.txt").write_text(
                 ("pass" if rec["passed"] else "fail") + "\n" + rec["metric"] + "\n",
                 encoding="utf-8")
 
-    @staticmethod
-    def reason(records):
-        """The first failed picture's reason, or None."""
+    def reason(self, records):
+        """The first failed picture's reason, or None, and the hint it carries (the test's
+        guess at the mistake, which trace_causes leaves out when an earlier task is the
+        likelier cause). A picture that matches a known mistake's is named by it instead."""
         for rec in records:
             if not rec["passed"]:
                 pic = Path(rec["dir"]) / rec["picture"] if rec["picture"] else None
                 where = f"; see {pic}" if pic and pic.exists() else ""
-                return f"{rec['name']}: {rec['metric']}{where}. {rec['hint']}".strip()
-        return None
+                hint = rec["hint"]
+                if rec.get("mistake"):
+                    says, mistake = rec["mistake"]
+                    shown = mistake.relative_to(self.root) if mistake.is_relative_to(
+                        self.root) else mistake
+                    hint = (f"It matches the picture of a known mistake ({shown}): {says}.")
+                return f"{rec['name']}: {rec['metric']}{where}. {hint}".strip(), hint
+        return None, ""
 
 
 def scrub(folder):
@@ -981,9 +1014,14 @@ def trace_causes(rubric, report):
                 continue
             tasks = " and ".join(f"Task {d}" for d in need)
             c["cause"] = need
+            says = c["reason"]
+            if c.get("hint") and says.endswith(c["hint"]):
+                # The picture's hint guesses at a mistake in this task; the evidence points
+                # at the earlier one, so only the measurement is kept.
+                says = says[:-len(c["hint"])].rstrip()
             c["reason"] = (f"fails because {tasks}'s checks fail: fix "
                            f"{'that' if len(need) == 1 else 'those'} first. This check "
-                           f"says: {c['reason']}")
+                           f"says: {says}")
 
 
 def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
@@ -1024,7 +1062,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
             catalogue = load_catalogue(lab["id"], root)
             error = sb.make(files, label, limits)
         compare = build / "bin" / "cg-compare"
-        judge = ImageJudge(compare, root, limits)
+        judge = ImageJudge(compare, root, limits, lab["id"])
         if not error and catalogue and not compare.exists():
             r = subprocess.run(["cmake", "--build", str(build), "--target", "cg-compare"],
                                capture_output=True, text=True)
@@ -1070,11 +1108,16 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
         for task in report["tasks"]:
             ok_run = task.pop("_ok", False)
             for check in task["checks"]:
-                why = ImageJudge.reason(check.get("images", []))
+                why, hint = judge.reason(check.get("images", []))
                 if check["passed"] and why:
                     check["passed"], check["reason"] = False, why
+                    if hint and not any(r.get("mistake") for r in check["images"]):
+                        check["hint"] = hint  # a guess: left out if an earlier task fails
                 for rec in check.get("images", []):
                     rec.pop("hint", None), rec.pop("picture", None)
+                    if rec.get("mistake"):
+                        says, pic = rec.pop("mistake")
+                        rec["mistake"] = {"says": says, "picture": str(pic)}
                 for old in (f"build/grade-src/{lab['id']}/", f"grade-src/{lab['id']}/",
                             str(scratch / "src") + "/"):
                     check["reason"] = check["reason"].replace(old, label + "/")
@@ -1082,6 +1125,9 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
                 passed = sum(c["passed"] for c in task["checks"])
                 task["score"] = round(task["max"] * passed / len(task["checks"]), 2)
         trace_causes(rubric, report)
+        for task in report["tasks"]:
+            for check in task["checks"]:
+                check.pop("hint", None)
     except (GradeError, RubricError) as e:
         for t in report["tasks"]:
             t.pop("_ok", None)
@@ -1162,12 +1208,20 @@ def html_report(report):
                            else "") + "</li>")
             for im in c.get("images", []):
                 d = Path(im["dir"])
+                # A Monte Carlo check's picture of its verdict is z.png (the z-score of each
+                # tile, legend included); a plain one's is the difference.
+                third = ("z-score per tile", d / "z.png") if (d / "z.png").exists() else \
+                    ("difference (x16)", d / "diff.png")
+                heads = ["reference", "your output", third[0]]
+                cells = [_img(d / "reference.png"), _img(d / "output.png"), _img(third[1])]
+                if im.get("mistake"):  # the evidence for the mistake the reason names
+                    heads.append("a known mistake's picture")
+                    cells.append(_img(im["mistake"]["picture"]))
                 rows.append(
-                    '<table class="img"><tr><th>reference</th><th>your output</th>'
-                    '<th>difference (x16)</th></tr><tr>'
-                    f'<td>{_img(d / "reference.png")}</td><td>{_img(d / "output.png")}</td>'
-                    f'<td>{_img(d / "diff.png")}</td></tr><tr><td colspan="3">'
-                    f'<b>{e(im["name"])}</b>: {e(im["metric"])}</td></tr></table>')
+                    '<table class="img"><tr>' + "".join(f"<th>{h}</th>" for h in heads) +
+                    "</tr><tr>" + "".join(f"<td>{x}</td>" for x in cells) +
+                    f'</tr><tr><td colspan="{len(heads)}"><b>{e(im["name"])}</b>: '
+                    f'{e(im["metric"])}</td></tr></table>')
         rows.append("</ul>")
     return ("<!doctype html><meta charset='utf-8'>"
             f"<title>{e(report['lab'])}: {report['score']:g} / {report['max_score']:g}</title>"
