@@ -13,14 +13,14 @@ TaskSurvey::TaskSurvey(std::string lab, const std::vector<TaskProbe>& tasks)
         } catch (const NotImplemented& e) {
             if (!first_) first_ = e;
             missing_.insert(t.id);
-            const auto earlier = byFunction_.find(e.function());
-            if (earlier != byFunction_.end() && tasks_[earlier->second].id != t.id) {
+            const auto earlier = byPlace_.find(e.where());
+            if (earlier != byPlace_.end() && tasks_[earlier->second].id != t.id) {
                 // The probe reached another task's unwritten function first: this one may
                 // well be written, but cannot run until that one is.
                 status = "cannot run yet: it calls " + e.function() + " (Task " +
                          tasks_[earlier->second].id + "), not written yet";
             } else {
-                byFunction_.emplace(e.function(), tasks_.size());
+                byPlace_.emplace(e.where(), tasks_.size());
                 status = "not implemented (" + e.function() + ", " + e.where() + ")";
             }
         } catch (const std::exception&) {
@@ -51,11 +51,11 @@ bool TaskSurvey::attempt(const std::string& picture, const std::function<void()>
         return true;
     } catch (const NotImplemented& e) {
         if (!first_) first_ = e; // a task no probe reached: still exit 2, naming it
-        const auto found = byFunction_.find(e.function());
+        const auto found = byPlace_.find(e.where());
         skipped_.push_back(picture + " needs " +
-                           (found != byFunction_.end() ? "Task " + tasks_[found->second].id + " (" +
-                                                             tasks_[found->second].title + ")"
-                                                       : e.where()) +
+                           (found != byPlace_.end() ? "Task " + tasks_[found->second].id + " (" +
+                                                          tasks_[found->second].title + ")"
+                                                    : e.where()) +
                            ": " + e.function() + " is not written yet");
         return false;
     }

@@ -42,7 +42,9 @@ private:
     std::string lab_;
     std::vector<Task> tasks_;
     std::set<std::string> missing_;
-    std::map<std::string, size_t> byFunction_; // unwritten function -> its task in tasks_
+    // Where each unwritten function's CG_TODO is (file:line: overloads such as operator() share
+    // a name) -> its task in tasks_.
+    std::map<std::string, size_t> byPlace_;
     std::optional<NotImplemented> first_;
     std::vector<std::string> skipped_;
 };
