@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 namespace {
+constexpr int kTodoLine = __LINE__ + 2; // the CG_TODO's line
 int unwritten() {
     CG_TODO("Task 00.1: return 42");
 }
+const std::string kWhere = "tests/common/todo_test.cpp:" + std::to_string(kTodoLine);
 } // namespace
 
 // The message names the function, a source-relative file and the line, as the grader prints it.
@@ -15,10 +17,10 @@ TEST(Todo, NamesFunctionFileAndLine) {
         FAIL();
     } catch (const cg::NotImplemented& e) {
         const std::string m = e.what();
-        EXPECT_EQ(m.rfind("not implemented: unwritten (tests/common/todo_test.cpp:6)", 0), 0u) << m;
+        EXPECT_EQ(m.rfind("not implemented: unwritten (" + kWhere + ")", 0), 0u) << m;
         EXPECT_NE(m.find("Task 00.1"), std::string::npos);
         EXPECT_EQ(e.function(), "unwritten");
-        EXPECT_EQ(e.where(), "tests/common/todo_test.cpp:6");
+        EXPECT_EQ(e.where(), kWhere);
     }
 }
 
@@ -80,8 +82,7 @@ TEST(TaskSurvey, AttemptNamesAnUnprobedFunctionByItsPlace) {
     ::testing::internal::CaptureStderr();
     EXPECT_THROW(survey.finish(), cg::NotImplemented);
     const std::string err = ::testing::internal::GetCapturedStderr();
-    EXPECT_NE(err.find("left out: one.png needs tests/common/todo_test.cpp:6: unwritten is not "
-                       "written yet"),
+    EXPECT_NE(err.find("left out: one.png needs " + kWhere + ": unwritten is not written yet"),
               std::string::npos)
         << err;
 }
