@@ -18,7 +18,7 @@ struct EstimateCheckParams {
 struct EstimateVerdict {
     bool passed = false;
     ZTest test;
-    std::string whole;     // "z = ... over the whole image, red (the mean is off by ...)"
+    std::string whole;     // "too bright over the whole image, red channel: the mean is ..."
     std::string worstTile; // the same for the worst tile, with the number of tiles
     std::string failure;   // why it failed, in one sentence (empty when it passed)
 };
