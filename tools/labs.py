@@ -224,6 +224,32 @@ def cmd_grade(args):
 def cmd_compare(args):
     build_targets(["cg-compare"])
     cmd = [BUILD / "bin" / "cg-compare", args.a, args.b]
+    estimate = None
+    if args.lab:
+        # The grader's own check of that reference, when the catalogue has one: a Monte Carlo
+        # picture is judged by a z-test of its mean and variance, never pixel by pixel.
+        lab_id = find_lab(args.lab)["id"]
+        a = Path(args.a).resolve()
+        for checks in grader.load_catalogue(lab_id).values():
+            for c in checks:
+                if c["kind"] == "estimate" and (ROOT / c["ref"]).resolve() in (a, a.with_suffix("")):
+                    estimate = c
+    if estimate:
+        b = Path(args.b)
+        stem = b.with_suffix("")
+        if not (stem.with_suffix(".exr").is_file() and stem.with_suffix(".var.exr").is_file()):
+            die(f"{args.a} is a Monte Carlo reference: the grader z-tests a render's mean and "
+                f"variance, {stem}.exr and {stem}.var.exr (the driver writes them beside "
+                f"{b.name}); a PNG alone cannot be judged that way", code=2)
+        cmd = [BUILD / "bin" / "cg-compare", "--estimate", a.with_suffix(""), stem, "--spp",
+               estimate["spp"], "--reference-spp", estimate["reference_spp"], "--tile",
+               estimate["tile"], "--bound", estimate["z_bound"]]
+        if args.diff:
+            cmd += ["--pictures", Path(args.diff).parent]
+        say(f"z-test as the grader does it: {estimate['spp']} samples per pixel against the "
+            f"reference's {estimate['reference_spp']}, tiles of {estimate['tile']} pixels, "
+            f"|z| below {estimate['z_bound']}")
+        sys.exit(subprocess.call([str(c) for c in cmd]))
     if args.lab:
         t = grader.load_rubric(find_lab(args.lab)["id"]).get("image_thresholds", {})
         for key, flag in (("fail_per_channel", "--fail"), ("max_fail_fraction", "--fraction"),

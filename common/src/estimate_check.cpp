@@ -25,9 +25,9 @@ ImageEstimate capped(const ImageEstimate& output, const ImageEstimate& reference
 }
 
 // "too dark over the tile at (16, 8), green channel: the mean is 0.0178 below the reference's,
-// z = -5.58 standard errors of 0.0032". The words say which way: z.png's red tiles are too
-// bright, its blue ones too dark.
-std::string describe(const ZScore& s) {
+// z = -5.58 standard errors of 0.0032" (a failure; otherwise "darker"). The words say which
+// way: z.png's red tiles are too bright, its blue ones too dark.
+std::string describe(const ZScore& s, bool failed = false) {
     std::ostringstream o;
     o.precision(3);
     std::string where = s.region, channel;
@@ -36,9 +36,9 @@ std::string describe(const ZScore& s) {
         channel = where.substr(comma + 2);
         where = where.substr(0, comma);
     }
-    o << (s.z > 0 ? "too bright" : "too dark") << " over " << where
-      << (channel.empty() ? "" : ", " + channel + " channel") << ": the mean is "
-      << std::abs(s.difference) << (s.difference > 0 ? " above" : " below")
+    o << (failed ? (s.z > 0 ? "too bright" : "too dark") : (s.z > 0 ? "brighter" : "darker"))
+      << " over " << where << (channel.empty() ? "" : ", " + channel + " channel")
+      << ": the mean is " << std::abs(s.difference) << (s.difference > 0 ? " above" : " below")
       << " the reference's, z = " << s.z << " standard errors of " << s.sigma;
     return o.str();
 }
@@ -59,7 +59,7 @@ EstimateVerdict checkEstimate(const ImageEstimate& output, const ImageEstimate& 
         const ZScore& worst =
             std::abs(v.test.whole.z) >= p.zBound ? v.test.whole : v.test.worstTile;
         std::ostringstream f;
-        f << describe(worst) << "; |z| must stay below " << p.zBound << " (" << p.spp
+        f << describe(worst, true) << "; |z| must stay below " << p.zBound << " (" << p.spp
           << " samples per pixel; the whole image and " << v.test.tiles << " tiles of "
           << p.tileSize << " pixels)";
         v.failure = f.str();
