@@ -80,12 +80,20 @@ int main(int argc, char** argv) {
         }
         // Read and draw everything before writing anything: bad input leaves no files behind,
         // and is reported whatever else is unwritten.
+        // The model is read before the tasks are probed, so bad input is reported first, and
+        // alone, whatever the other tasks do.
+        std::optional<durer::Model> early;
+        try {
+            early = durer::readModelFile(model);
+        } catch (const cg::NotImplemented&) {
+            // the parser is not written yet: the survey names it
+        }
         cg::TaskSurvey tasks = surveyDurerTasks();
         const std::string stem = fs::path(model).stem().string();
         durer::Model m;
         std::optional<cg::Canvas> picture;
         const bool read = tasks.attempt(stem + ".png", [&] {
-            m = durer::readModelFile(model);
+            m = early ? *early : durer::readModelFile(model);
             picture = drawPicture(m, square, !noGrid);
         });
         const fs::path out(flags.out);
