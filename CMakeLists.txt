@@ -216,8 +216,22 @@ if(CG_HAVE_SOLUTIONS)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
                      --root ${CMAKE_SOURCE_DIR}/tools/fixtures/citations)
     set_tests_properties(meta.citations.planted_fails PROPERTIES WILL_FAIL TRUE)
+    # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
+    # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
+    # not rebuilt, a context that no longer applies) must fail for that fault's own reason,
+    # with no rebuild, and the build's script must say one line for the patch that no longer
+    # applies (tools/labs.py, meta_mutant_planted).
+    add_test(NAME meta.mutants.planted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta mutant
+                     --self-test --lab 03-durer
+                     --patch ${CMAKE_SOURCE_DIR}/tests/03-durer/mutants/x-not-flipped.patch
+                     --built ${CMAKE_BINARY_DIR}/mutants/03-durer/x-not-flipped
+                     --binary $<TARGET_FILE:lab03_mutant_x_not_flipped_tests>)
+    set_tests_properties(meta.mutants.planted PROPERTIES ENVIRONMENT
+                         "CG_TEST_OUT=${CMAKE_BINARY_DIR}/test-output/03-durer/mutant-planted")
     set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes meta.citations
                          meta.citations.planted meta.citations.planted_fails
+                         meta.mutants.planted
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

@@ -3,7 +3,8 @@
 
 Students: `run LAB` builds and runs your lab; `test` runs every test of every lab you have.
 Instructors: `test` is the full check (solutions, starters, mutants, references, release);
-`refs LAB` regenerates a lab's reference images for review; `gallery` shows every solution.
+`refs LAB` regenerates a lab's reference images for review; `mutant LAB NAME --from COPY`
+writes a mutant from an edited copy of a solution file; `gallery` shows every solution.
 """
 import argparse
 import html
@@ -473,10 +474,15 @@ def cmd_calibrate(args):
     patches = sorted((ROOT / "tests" / lab["id"] / "mutants").glob("*.patch"))
     mutants = []
     for p in patches:
-        head = dict(l.split(": ", 1) for l in p.read_text(encoding="utf-8").splitlines()[:3])
-        target = f"lab{lab['number']}_mutant_{re.sub(r'[^A-Za-z0-9_]', '_', p.stem)}_tests"
-        mutants.append((p.stem, target, head["Caught-by"]))
+        try:
+            head, _ = mutant_header(p)
+        except MutantError as e:
+            die(str(e))
+        mutants.append((p.stem, mutant_target(lab, p.stem), head["Caught-by"]))
     build_targets([f"lab{lab['number']}_solution_tests"] + [m[1] for m in mutants])
+    for name in [m[0] for m in mutants]:
+        if mutant_not_applying(lab["id"], name):
+            die(mutant_not_applying(lab["id"], name))
     failures, caught = {}, {m[0]: 0 for m in mutants}
     for seed in range(1, args.seeds + 1):
         env = {"CG_CALIBRATION_SEED": str(seed)}
@@ -517,13 +523,15 @@ def stage_mistakes(lab, stage):
     """Renders the image tests through each mutant; keeps the pictures that differ from the
     solution's, named <mutant>-<reference>.png, for the handout's 'common mistakes'."""
     patches = sorted((ROOT / "tests" / lab["id"] / "mutants").glob("*.patch"))
-    targets = [f"lab{lab['number']}_mutant_{re.sub(r'[^A-Za-z0-9_]', '_', p.stem)}_tests"
-               for p in patches]
+    targets = [mutant_target(lab, p.stem) for p in patches]
     if not targets:
         return []
     build_targets(targets)
     kept = []
     for patch, target in zip(patches, targets):
+        if mutant_not_applying(lab["id"], patch.stem):  # the build said so, in one line
+            say(f"  no pictures of {patch.stem}: " + mutant_not_applying(lab["id"], patch.stem))
+            continue
         mstage = stage / "mutants" / patch.stem
         shutil.rmtree(mstage, ignore_errors=True)
         mstage.mkdir(parents=True)
@@ -601,6 +609,158 @@ def write_catalogues(lab_id, binary):
             home.unlink(missing_ok=True)
 
 
+# ------------------------------------------------------------------------------------ mutants
+# A mutant is tests/LAB/mutants/NAME.patch: a header of "Key: value" lines, then a unified diff
+# against one solution file (common/README.md, "Mutants"). The build applies it
+# (common/cmake/ApplyMutant.cmake); its meta-check reads the header when it runs.
+
+class MutantError(Exception):
+    """A malformed mutant: one line, naming the patch."""
+
+
+def split_patch(text):
+    """(header lines, diff): the diff starts at the first '--- ' line."""
+    lines = text.splitlines(keepends=True)
+    start = next((i for i, l in enumerate(lines) if l.startswith("--- ")), len(lines))
+    return lines[:start], "".join(lines[start:])
+
+
+def mutant_header(patch):
+    """A mutant's header and diff: ({"Mutant": ..., "Caught-by": ..., "Expect": ...}, diff).
+    Caught-by (Suite.Test) and Expect (the words its failure must say) are required."""
+    rel = shown(patch)
+    try:
+        head_lines, diff = split_patch(patch.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as e:
+        raise MutantError(f"{rel}: cannot read it ({e})")
+    head = {}
+    for i, line in enumerate(head_lines, 1):
+        if not line.strip():
+            continue
+        key, sep, value = line.rstrip("\n").partition(": ")
+        if not sep or not value.strip():
+            raise MutantError(f"{rel}:{i}: not a 'Key: value' header line: {line.strip()[:60]}")
+        head[key] = value.strip()
+    if not re.fullmatch(r"\w+\.\w+", head.get("Caught-by", "")):
+        raise MutantError(f"{rel}: needs a 'Caught-by: Suite.Test' line before the diff")
+    if not head.get("Expect"):
+        raise MutantError(f"{rel}: needs an 'Expect: words' line (what the failure must say)")
+    if not diff_target(diff) or "\n@@ " not in diff:
+        raise MutantError(f"{rel}: no unified diff ('--- a/FILE', '+++ b/FILE', '@@') after "
+                          "the header")
+    return head, diff
+
+
+def diff_target(diff):
+    """The file a diff changes, by name: '+++ b/durer.cpp' gives durer.cpp."""
+    m = re.search(r"^\+\+\+ (?:b/)?([^\t\n ]+)", diff, re.M)
+    return Path(m.group(1)).name if m else None
+
+
+def mutant_target(lab, stem):
+    """The CMake target of a mutant's tests (common/cmake/CgLab.cmake)."""
+    return f"lab{lab['number']}_mutant_{re.sub(r'[^A-Za-z0-9_]', '_', stem)}_tests"
+
+
+def mutant_not_applying(lab_id, stem, built=None):
+    """The build's one line when tests/LAB/mutants/STEM.patch did not apply, else None."""
+    stamp = Path(built or BUILD / "mutants" / lab_id / stem) / "does-not-apply.txt"
+    return stamp.read_text(encoding="utf-8").strip() if stamp.exists() else None
+
+
+def shown(path):
+    """A path as messages show it: from the kit's root when it is inside."""
+    path = Path(path).resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
+def cmd_mutant(args):
+    """Writes tests/LAB/mutants/NAME.patch from an edited copy of a solution file (--from), or
+    remakes it against the solution as it is now (--refresh: the old patch applied with fuzz).
+    The header of an existing patch is kept unless a flag replaces a line of it."""
+    lab = find_lab(args.lab)
+    if not has_solutions():
+        die("mutant needs the solutions/ folder: a mutant is a diff against a solution")
+    if not re.fullmatch(r"[a-z0-9][a-z0-9-]*", args.name):
+        die(f"'{args.name}': a mutant's name is lower-case words joined by '-' "
+            "(x-not-flipped); it names the CTest test meta.LAB.mutant.NAME")
+    patch = ROOT / "tests" / lab["id"] / "mutants" / f"{args.name}.patch"
+    head, old_diff = {}, ""
+    if patch.exists():
+        head_lines, old_diff = split_patch(patch.read_text(encoding="utf-8"))
+        for line in head_lines:
+            key, sep, value = line.strip().partition(": ")
+            if sep:
+                head[key] = value
+    with tempfile.TemporaryDirectory() as tmp:
+        if args.refresh:
+            target = diff_target(old_diff)
+            if not target:
+                die(f"{shown(patch)}: nothing to refresh (no such patch, or no diff in it); "
+                    "make it with --from an edited copy of the solution file")
+            solution = ROOT / "solutions" / lab["id"] / target
+            edited = Path(tmp) / target
+            r = subprocess.run(["patch", "--quiet", "--force", "--batch", "-o", edited,
+                                "-r", Path(tmp) / "rejects", solution, patch],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                die(f"{shown(patch)}: does not apply to {shown(solution)} even with fuzz; edit "
+                    f"a copy of {shown(solution)} and run tools/labs mutant {lab['id']} "
+                    f"{args.name} --from COPY")
+        else:
+            edited = Path(args.from_file)
+            target = args.file or edited.name
+            if not edited.is_file():
+                die(f"--from {edited}: no such file")
+            if target not in lab["student"]:
+                die(f"--from {edited}: which solution file is it a copy of? Its name is not one "
+                    f"of {lab['id']}'s student files ({', '.join(lab['student'])}); say which "
+                    "with --file NAME")
+            solution = ROOT / "solutions" / lab["id"] / target
+        r = subprocess.run(["diff", "-u", "--label", f"a/{target}", "--label", f"b/{target}",
+                            solution, edited], capture_output=True, text=True)
+    if r.returncode == 0:
+        die(f"{edited} is the same as {shown(solution)}: a mutant changes it (one mistake)")
+    if r.returncode != 1:
+        die(f"diff failed on {edited}: {r.stderr.strip()}")
+    diff = r.stdout
+    for key, value in (("Mutant", args.what), ("Caught-by", args.caught_by),
+                       ("Expect", args.expect)):
+        if value:
+            head[key] = value
+    asks = {"Mutant": "the mistake, in a few words",
+            "Caught-by": "the test that must catch it, Suite.Test",
+            "Expect": "words its failure message must say"}
+    missing = [k for k in asks if not head.get(k)]
+    if missing and sys.stdin.isatty():
+        for key in missing:
+            head[key] = input(f"{key} ({asks[key]}): ").strip()
+        missing = [k for k in asks if not head.get(k)]
+    if missing:
+        flags = {"Mutant": "--what", "Caught-by": "--caught-by", "Expect": "--expect"}
+        die(f"{shown(patch)}: a new mutant needs its header: give "
+            + ", ".join(f"{flags[k]} ({asks[k]})" for k in missing))
+    text = "".join(f"{k}: {head[k]}\n" for k in asks) + "".join(
+        f"{k}: {v}\n" for k, v in head.items() if k not in asks) + "\n" + diff
+    patch.parent.mkdir(parents=True, exist_ok=True)
+    old = patch.read_text(encoding="utf-8") if patch.exists() else None
+    patch.write_text(text, encoding="utf-8")
+    try:
+        mutant_header(patch)
+    except MutantError as e:
+        if old is None:
+            patch.unlink()
+        else:
+            patch.write_text(old, encoding="utf-8")
+        die(str(e) + " (the patch was left as it was)")
+    hunks = diff.count("\n@@ ")
+    say(("unchanged: " if text == old else "wrote ") + f"{shown(patch)}: {hunks} hunk(s) "
+        f"against solutions/{lab['id']}/{target}, caught by {head['Caught-by']} saying "
+        f"'{head['Expect']}'")
+    say(f"check it: tools/labs build {mutant_target(lab, args.name)} && ctest --test-dir build "
+        f"-R '^meta\\.{lab['id']}\\.mutant\\.{args.name}$' --output-on-failure")
+
+
 # ------------------------------------------------------------------------------------ meta
 
 def gtest_results(binary, extra_env=None, gtest_filter=None):
@@ -652,32 +812,11 @@ def cmd_meta(args):
                    f"{len(res) - len(bad)} of {len(res)} graded tests fail with "
                    "'not implemented: FUNCTION (file:line)'", checks=len(res))
     elif args.kind == "mutant":
-        # Only the test that names the mistake runs: the claim is that it fails, saying so.
-        res, rc, err = gtest_results(args.binary, gtest_filter=args.caught_by)
-        name = f"{args.lab}/{args.mutant}"
-        if res is None:
-            write_meta(args, "mutants", name, False, f"the mutant's tests crashed: {err}")
-        if args.caught_by not in res:
-            write_meta(args, "mutants", name, False, f"no test named {args.caught_by}")
-        f = res[args.caught_by]
-        if f is None:
-            write_meta(args, "mutants", name, False, f"{args.caught_by} passes on the mutant")
-        if args.expect.lower() not in f.lower():
-            write_meta(args, "mutants", name, False, f"{args.caught_by} fails but its message "
-                       f"does not say '{args.expect}': {f.strip()[:300]}")
-        # What the student reads is the grader's reason, not the raw text: it must say the
-        # words too, and carry none of GoogleTest's scaffolding.
-        reason = grader.failure_reason(re.split(r"\n(?=\S+:\d+\n)", f.strip()),
-                                       grader.DEFAULT_LIMITS)
-        if args.expect.lower() not in reason.lower():
-            write_meta(args, "mutants", name, False, f"the grader's reason for {args.caught_by} "
-                       f"does not say '{args.expect}': {reason}")
-        noise = [w for w in SCAFFOLDING if w in reason]
-        if noise:
-            write_meta(args, "mutants", name, False, f"the grader's reason for {args.caught_by} "
-                       f"has GoogleTest's scaffolding ({noise[0]}): {reason}")
-        write_meta(args, "mutants", name, True, f"caught by {args.caught_by} saying "
-                   f"'{args.expect}'")
+        if args.self_test:
+            meta_mutant_planted(args)
+        patch = Path(args.patch)
+        ok, detail = mutant_verdict(args.lab, patch, Path(args.built), args.binary)
+        write_meta(args, "mutants", f"{args.lab}/{patch.stem}", ok, detail)
     elif args.kind == "refs":
         stage = Path(args.stage)
         shutil.rmtree(stage, ignore_errors=True)
@@ -741,6 +880,131 @@ def cmd_meta(args):
         write_meta(args, "compare", "exit-codes", got == [c[2] for c in cases],
                    f"exit codes {got} for same / different / unreadable (want 0, 1, 2)",
                    checks=len(cases))
+
+
+def mutant_verdict(lab_id, patch, built, binary):
+    """(ok, detail) for one mutant: its patch applied (built: the build's folder for it,
+    common/cmake/ApplyMutant.cmake), the binary was built from the patch as it is now, and the
+    test its header names fails saying the words it names, in the grader's reason too. The
+    header is read here, when the check runs, so an edited header needs no rebuild."""
+    try:
+        head, diff = mutant_header(patch)
+    except MutantError as e:
+        return False, str(e)
+    not_applying = mutant_not_applying(lab_id, patch.stem, built)
+    if not_applying:
+        return False, not_applying
+    was = built / "built-from.patch"
+    if not was.exists() or split_patch(was.read_text(encoding="utf-8"))[1] != diff:
+        lab = {"number": lab_id[:2]}
+        return False, (f"{shown(patch)}: its diff changed after the mutant was built; rebuild "
+                       f"it: tools/labs build {mutant_target(lab, patch.stem)}")
+    caught_by, expect = head["Caught-by"], head["Expect"]
+    # Only the test that names the mistake runs: the claim is that it fails, saying so.
+    res, rc, err = gtest_results(binary, gtest_filter=caught_by)
+    if res is None:
+        return False, f"the mutant's tests crashed: {err}"
+    if caught_by not in res:
+        return False, f"{shown(patch)}: Caught-by names {caught_by}, which is no test of the lab"
+    f = res[caught_by]
+    if f is None:
+        return False, f"{caught_by} passes on the mutant"
+    if expect.lower() not in f.lower():
+        return False, (f"{caught_by} fails but its message does not say '{expect}': "
+                       f"{f.strip()[:300]}")
+    # What the student reads is the grader's reason, not the raw text: it must say the
+    # words too, and carry none of GoogleTest's scaffolding.
+    reason = grader.failure_reason(re.split(r"\n(?=\S+:\d+\n)", f.strip()),
+                                   grader.DEFAULT_LIMITS)
+    if expect.lower() not in reason.lower():
+        return False, f"the grader's reason for {caught_by} does not say '{expect}': {reason}"
+    noise = [w for w in SCAFFOLDING if w in reason]
+    if noise:
+        return False, (f"the grader's reason for {caught_by} has GoogleTest's scaffolding "
+                       f"({noise[0]}): {reason}")
+    return True, f"caught by {caught_by} saying '{expect}'"
+
+
+def meta_mutant_planted(args):
+    """The mutant check bites (meta.mutants.planted): copies of one real mutant (--patch, built
+    in --built as --binary) with a planted fault each must fail, for that fault's reason, with
+    no rebuild; the real one must pass. A patch that no longer applies gives the build one line
+    naming it and the command that remakes it, and fails its check with that line."""
+    real = Path(args.patch)
+    text = real.read_text(encoding="utf-8")
+    head, diff = mutant_header(real)
+    built = Path(args.built)
+    lab_id = args.lab
+    tests, _, _ = gtest_results(args.binary)
+    passing = next((t for t, f in sorted((tests or {}).items()) if f is None), None)
+    plus = next(l for l in diff.splitlines() if l.startswith("+") and not l.startswith("+++"))
+    context = next(l for l in diff.splitlines()[3:] if l.startswith(" ") and l.strip())
+    cases = [  # what is planted, the patch's text, the build folder, words the verdict must say
+        ("the real mutant", text, built, None),
+        ("Expect edited to words no message says",
+         text.replace(f"Expect: {head['Expect']}", "Expect: a planted phrase no test says"),
+         built, "does not say 'a planted phrase no test says'"),
+        (f"Caught-by edited to {passing}, which passes on the mutant",
+         text.replace(f"Caught-by: {head['Caught-by']}", f"Caught-by: {passing}"), built,
+         f"{passing} passes on the mutant"),
+        ("Caught-by removed", text.replace(f"Caught-by: {head['Caught-by']}\n", ""), built,
+         "needs a 'Caught-by: Suite.Test' line"),
+        ("the diff edited and not rebuilt", text.replace(plus, plus + " // planted"), built,
+         "its diff changed after the mutant was built; rebuild it"),
+    ]
+    problems, checks = [], 0
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        # A patch whose context no longer matches the solution: the build's script, on a copy
+        # laid out like the kit, must say one line and let the build go on.
+        target = diff_target(diff)
+        solution = tmp / "solutions" / lab_id / target
+        solution.parent.mkdir(parents=True)
+        shutil.copyfile(ROOT / "solutions" / lab_id / target, solution)
+        stale = tmp / "tests" / lab_id / "mutants" / real.name
+        stale.parent.mkdir(parents=True)
+        stale.write_text(text.replace(context, context + " // planted: no longer there"),
+                         encoding="utf-8")
+        stale_built = tmp / "build" / real.stem
+        r = subprocess.run(["cmake", "-DPATCH=patch", f"-DSOLUTION={solution}",
+                            f"-DPATCHFILE={stale}", f"-DOUT={stale_built / target}",
+                            f"-DROOT={tmp}", f"-DLAB={lab_id}", f"-DNAME={real.stem}", "-P",
+                            ROOT / "common" / "cmake" / "ApplyMutant.cmake"],
+                           capture_output=True, text=True)
+        said = (r.stdout + r.stderr).strip().splitlines()
+        want = (f"tests/{lab_id}/mutants/{real.name}: no longer applies to "
+                f"solutions/{lab_id}/{target}")
+        checks += 1
+        if r.returncode != 0 or len(said) != 1 or not said[0].startswith(want) or \
+                f"tools/labs mutant {lab_id} {real.stem} --refresh" not in said[0]:
+            problems.append(f"a patch that no longer applies: the build's script exited "
+                            f"{r.returncode} saying {said[:3]}, not one line '{want}; remake it "
+                            f"with tools/labs mutant ...'")
+        elif (stale_built / target).read_bytes() != solution.read_bytes():
+            problems.append("a patch that no longer applies: the mutant's file is not the "
+                            "solution's, so the build would not go on")
+        cases.append(("a patch that no longer applies", stale.read_text(encoding="utf-8"),
+                      stale_built, said[0] if said else "no longer applies"))
+        for what, planted, where, words in cases:
+            p = tmp / "planted" / real.name
+            p.parent.mkdir(exist_ok=True)
+            p.write_text(planted, encoding="utf-8")
+            ok, detail = mutant_verdict(lab_id, p, where, args.binary)
+            checks += 1
+            print(f"  {what}: {'PASS' if ok else 'FAIL'} {detail.splitlines()[0]}")
+            if words is None and not ok:
+                problems.append(f"{what}: fails ({detail})")
+            elif words is not None and (ok or words not in detail):
+                problems.append(f"{what}: {'passes' if ok else 'fails for another reason'} "
+                                f"({detail}), where it must fail saying '{words}'")
+    if passing is None:
+        problems.append(f"no test passes on {real.stem}, so Caught-by cannot be planted wrong")
+    for p in problems:
+        print("  " + p)
+    write_meta(args, "mutants", "planted", not problems,
+               f"{len(cases) - 1} planted faults in copies of {lab_id}/{real.stem} each fail "
+               "for their own reason with no rebuild, the real one passes"
+               if not problems else f"{len(problems)} problem(s)", checks=checks)
 
 
 def meta_citations(args):
@@ -1162,6 +1426,30 @@ def main():
     f = sub.add_parser("refs", help="re-render a lab's reference images for review")
     f.add_argument("lab")
     f.add_argument("--accept", action="store_true", help="replace the committed references")
+    mu = sub.add_parser(
+        "mutant", help="instructors: make or remake a mutant, tests/LAB/mutants/NAME.patch",
+        description="Writes tests/LAB/mutants/NAME.patch, a mutant: the solution with one "
+        "classic mistake, as a header (Mutant, Caught-by, Expect) and a diff against one file "
+        "of solutions/LAB/ (common/README.md, 'Mutants'). Copy the solution file, put the "
+        "mistake in the copy, then: tools/labs mutant 03-durer x-not-flipped --from COPY "
+        "--what 'x is not flipped' --caught-by Unit.Task2_FlipsX --expect 'flip x'. An existing "
+        "patch keeps its header lines unless a flag replaces them; a new one without them asks "
+        "(on a terminal). When an edit to the solution leaves a patch that no longer applies "
+        "(the build says so in one line), --refresh remakes it from the old patch.")
+    mu.add_argument("lab")
+    mu.add_argument("name", help="the mutant's name: lower-case words joined by '-'")
+    how = mu.add_mutually_exclusive_group(required=True)
+    how.add_argument("--from", dest="from_file", metavar="COPY",
+                     help="an edited copy of a solution file (named like it, or see --file)")
+    how.add_argument("--refresh", action="store_true", help="remake the patch against the "
+                     "solution as it is now (the old patch applied with fuzz)")
+    mu.add_argument("--file", metavar="NAME", help="the solution file COPY is a copy of, when "
+                    "COPY has another name (durer.cpp)")
+    mu.add_argument("--what", metavar="WORDS", help="the Mutant: line, the mistake in words")
+    mu.add_argument("--caught-by", metavar="Suite.Test", help="the Caught-by: line, the test "
+                    "that must fail")
+    mu.add_argument("--expect", metavar="WORDS", help="the Expect: line, words the test's "
+                    "failure (and the grader's reason) must say")
     c = sub.add_parser("calibrate", help="instructors: a statistical lab's tests at more seeds "
                        "(the solution must pass at each, every mutant must be caught at each)")
     c.add_argument("lab")
@@ -1176,15 +1464,13 @@ def main():
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")
-    m.add_argument("--mutant")
-    m.add_argument("--caught-by")
-    m.add_argument("--expect")
+    m.add_argument("--built")  # mutant: the build's folder for it (build/mutants/LAB/NAME)
     m.add_argument("--compare")
     m.add_argument("--refs")
     m.add_argument("--stage")
     m.add_argument("--out")
     m.add_argument("--root")  # citations: check the folders under this one instead of the kit
-    m.add_argument("--self-test", action="store_true")  # citations: on the planted fixture
+    m.add_argument("--self-test", action="store_true")  # citations, mutant: planted faults
     argv = sys.argv[1:]
     lab_flags = []
     if "--" in argv:  # everything after -- belongs to the lab's program
@@ -1198,6 +1484,7 @@ def main():
     {"setup": cmd_setup, "build": cmd_build, "run": cmd_run, "gallery": cmd_gallery,
      "test": cmd_test, "refs": cmd_refs, "calibrate": cmd_calibrate, "meta": cmd_meta, "grade": cmd_grade,
      "compare": cmd_compare, "release": cmd_release, "gradescope": cmd_gradescope,
+     "mutant": cmd_mutant,
      "fuzz": cmd_fuzz}[
         args.command](args)
 

@@ -459,29 +459,33 @@ function(_cg_lab_meta_checks id nn student_names)
     endif()
     foreach(patchfile IN LISTS patches)
         get_filename_component(name ${patchfile} NAME_WE)
-        # The patch's header names the test that must catch it and the words its message uses.
-        file(STRINGS ${patchfile} caught REGEX "^Caught-by: ")
-        file(STRINGS ${patchfile} expect REGEX "^Expect: ")
+        # Only the file a patch changes is read here (a patch edited to change another file
+        # reconfigures). Its header (Caught-by, Expect) is read by the meta-check when it runs,
+        # so an edited header gives its verdict at the next ctest, built or not.
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${patchfile})
         file(STRINGS ${patchfile} target_file REGEX "^\\+\\+\\+ ")
-        if(NOT caught OR NOT expect OR NOT target_file)
-            message(FATAL_ERROR "${patchfile}: needs 'Caught-by: Suite.Test', 'Expect: words' "
-                                "and a unified diff against solutions/${id}/")
-        endif()
-        string(REGEX REPLACE "^Caught-by: *" "" caught "${caught}")
-        string(REGEX REPLACE "^Expect: *" "" expect "${expect}")
         string(REGEX REPLACE "^\\+\\+\\+ (b/)?([^\t ]+).*" "\\2" target_file "${target_file}")
-        get_filename_component(target_file ${target_file} NAME)
+        get_filename_component(target_file "${target_file}" NAME)
+        if(NOT target_file IN_LIST student_names)
+            message(FATAL_ERROR "${patchfile}: its '+++ b/FILE' line must name one of the lab's "
+                                "student files (${student_names}) in solutions/${id}/")
+        endif()
 
         set(mdir ${CMAKE_BINARY_DIR}/mutants/${id}/${name})
         set(files "")
         foreach(f IN LISTS student_names)
             if(f STREQUAL target_file)
+                # A patch that no longer applies fails its meta-check, not the build
+                # (common/cmake/ApplyMutant.cmake).
                 add_custom_command(OUTPUT ${mdir}/${f}
-                    COMMAND ${CMAKE_COMMAND} -E make_directory ${mdir}
-                    COMMAND ${PATCH_EXECUTABLE} --quiet --force -o ${mdir}/${f}
-                            ${soldir}/${f} ${patchfile}
+                    BYPRODUCTS ${mdir}/built-from.patch
+                    COMMAND ${CMAKE_COMMAND} -DPATCH=${PATCH_EXECUTABLE} -DSOLUTION=${soldir}/${f}
+                            -DPATCHFILE=${patchfile} -DOUT=${mdir}/${f}
+                            -DROOT=${CMAKE_SOURCE_DIR} -DLAB=${id} -DNAME=${name}
+                            -P ${CMAKE_SOURCE_DIR}/common/cmake/ApplyMutant.cmake
                     DEPENDS ${soldir}/${f} ${patchfile}
-                    COMMENT "Mutant ${id}/${name}: patching ${f}")
+                            ${CMAKE_SOURCE_DIR}/common/cmake/ApplyMutant.cmake
+                    COMMENT "Mutant ${id}/${name}: patching ${f}" VERBATIM)
                 list(APPEND files ${mdir}/${f})
             else()
                 list(APPEND files ${soldir}/${f})
@@ -498,9 +502,8 @@ function(_cg_lab_meta_checks id nn student_names)
         _cg_lab_test_binary(${id} ${nn} lab${nn}_mutant_${cname}_tests lab${nn}_mutant_${cname}
                             ${CMAKE_BINARY_DIR}/bin/${id}-solution)
         add_test(NAME meta.${id}.mutant.${name}
-                 COMMAND ${meta} mutant --lab ${id} --mutant ${name}
-                         --binary $<TARGET_FILE:lab${nn}_mutant_${cname}_tests>
-                         --caught-by "${caught}" --expect "${expect}")
+                 COMMAND ${meta} mutant --lab ${id} --patch ${patchfile} --built ${mdir}
+                         --binary $<TARGET_FILE:lab${nn}_mutant_${cname}_tests>)
         set_tests_properties(meta.${id}.mutant.${name} PROPERTIES
             LABELS "${id};meta" TIMEOUT 120
             ENVIRONMENT "CG_TEST_OUT=${CMAKE_BINARY_DIR}/test-output/${id}/mutant-${name}")
