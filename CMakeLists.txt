@@ -216,6 +216,18 @@ if(CG_HAVE_SOLUTIONS)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
                      --root ${CMAKE_SOURCE_DIR}/tools/fixtures/citations)
     set_tests_properties(meta.citations.planted_fails PROPERTIES WILL_FAIL TRUE)
+    # Each handout's points table, and what it says of hidden checks, agrees with its lab's
+    # rubric (tools/labs.py, points_problems); the planted fixture (tools/fixtures/points/)
+    # proves it bites, as the citations' does.
+    add_test(NAME meta.points
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points)
+    add_test(NAME meta.points.planted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points
+                     --self-test)
+    add_test(NAME meta.points.planted_fails
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points
+                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/points)
+    set_tests_properties(meta.points.planted_fails PROPERTIES WILL_FAIL TRUE)
     # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
     # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
     # not rebuilt, a context that no longer applies) must fail for that fault's own reason,
@@ -231,7 +243,8 @@ if(CG_HAVE_SOLUTIONS)
                          "CG_TEST_OUT=${CMAKE_BINARY_DIR}/test-output/03-durer/mutant-planted")
     set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes meta.citations
                          meta.citations.planted meta.citations.planted_fails
-                         meta.mutants.planted
+                         meta.mutants.planted meta.points meta.points.planted
+                         meta.points.planted_fails
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

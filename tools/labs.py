@@ -867,6 +867,8 @@ def cmd_meta(args):
         meta_gradescope(args)
     elif args.kind == "citations":
         meta_citations(args)
+    elif args.kind == "points":
+        meta_points(args)
     elif args.kind == "compare":
         # The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable.
         ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
@@ -1104,6 +1106,182 @@ def meta_citations(args):
     write_meta(args, "citations", "kit", not problems,
                f"{count} citations checked against handouts/book/contents.txt, "
                f"{len(problems)} problem(s)", checks=count)
+
+
+def points_problems(root):
+    """Where the handouts' points disagree with the rubrics (meta.points). Each lab's handout,
+    handouts/LAB.md, has one table '| task | points | checks |' whose rows must be the rubric's
+    visible tasks (tests/LAB/rubric.json): the same ids, points and test globs. A sentence about
+    hidden checks, where it states them, must agree with the rubric's hidden entries: a total
+    ('10 points of hidden checks', 'hidden checks worth 10 points'), points per task ('03.2: 5',
+    '5 points each for 15.4 and 15.7', 'of Tasks 11.1 and 11.2 (5 points each)') and the tasks
+    named ('of every task except 12.3'), or that there are none ('no hidden checks'). A rubric
+    with hidden entries needs such a sentence. Returns (problems, the statements checked)."""
+    problems, count = [], 0
+    for rubric_path in sorted((root / "tests").glob("*/rubric.json")):
+        lab_id = rubric_path.parent.name
+        rubric_name = f"tests/{lab_id}/rubric.json"
+        try:
+            rubric = grader.load_rubric(lab_id, root=root)
+        except grader.RubricError as e:
+            problems.append(str(e).replace(str(root) + "/", ""))
+            continue
+        handout = root / "handouts" / f"{lab_id}.md"
+        name = f"handouts/{lab_id}.md"
+        if not handout.is_file():
+            problems.append(f"{rubric_name}: no handout {name} states its points")
+            continue
+        visible = [t for t in rubric["tasks"] if t["visibility"] != "hidden"]
+        hidden = {}
+        for t in rubric["tasks"]:
+            if t["visibility"] == "hidden":
+                hidden[t["id"]] = hidden.get(t["id"], 0) + t["points"]
+        lines = handout.read_text(encoding="utf-8").splitlines()
+        head = next((i for i, l in enumerate(lines)
+                     if re.match(r"\|\s*task\s*\|\s*points\s*\|\s*checks\s*\|", l)), None)
+        if head is None:
+            problems.append(f"{name}: no points table ('| task | points | checks |') for the "
+                            f"{len(visible)} visible tasks of {rubric_name}")
+        else:
+            want = {t["id"]: t for t in visible}
+            seen = set()
+            i = head + 2  # after the header and its |---| line
+            while i < len(lines) and lines[i].startswith("|"):
+                where = f"{name}:{i + 1}"
+                cells = [c.strip() for c in lines[i].strip().strip("|").split("|")]
+                m = re.match(r"(\d\d\.\d+)\b", cells[0])
+                i += 1
+                count += 1
+                if not m or len(cells) != 3:
+                    problems.append(f"{where}: a row of the points table is not "
+                                    "'| NN.k title | points | `checks` |'")
+                    continue
+                task = m.group(1)
+                if task in seen:
+                    problems.append(f"{where}: Task {task} has a second row")
+                    continue
+                seen.add(task)
+                if task not in want:
+                    problems.append(f"{where}: Task {task} is not a visible task of {rubric_name}")
+                    continue
+                t = want[task]
+                if not re.fullmatch(r"\d+(\.\d+)?", cells[1]) or float(cells[1]) != t["points"]:
+                    problems.append(f"{where}: Task {task} has {cells[1]} points here and "
+                                    f"{t['points']:g} in {rubric_name}")
+                globs = re.findall(r"`([^`]+)`", cells[2])
+                if sorted(globs) != sorted(t["tests"]):
+                    problems.append(f"{where}: Task {task}'s checks are {', '.join(globs)} here "
+                                    f"and {', '.join(t['tests'])} in {rubric_name}")
+            for t in visible:
+                if t["id"] not in seen:
+                    problems.append(f"{name}:{head + 1}: Task {t['id']} ({t['title']}, "
+                                    f"{t['points']:g} points in {rubric_name}) has no row")
+        said = hidden_statements(lines)
+        for line_no, sentence in said:
+            where = f"{name}:{line_no}"
+            if re.search(r"\bno hidden checks?\b", sentence, re.I):
+                count += 1
+                if hidden:
+                    problems.append(f"{where}: says there are no hidden checks; {rubric_name} "
+                                    f"has {sum(hidden.values()):g} points of them")
+                continue
+            if not hidden:
+                problems.append(f"{where}: speaks of hidden checks; {rubric_name} has none")
+                continue
+            total = re.search(r"(\d+) points of hidden checks|hidden checks worth (\d+) points",
+                              sentence)
+            if total:
+                count += 1
+                n = float(total.group(1) or total.group(2))
+                if n != sum(hidden.values()):
+                    problems.append(f"{where}: {n:g} points of hidden checks here and "
+                                    f"{sum(hidden.values()):g} in {rubric_name}")
+            each_points = {}
+            for task, pts in re.findall(r"\b(\d\d\.\d+): (\d+)\b", sentence):
+                each_points[task] = float(pts)
+            named = set(re.findall(r"\b\d\d\.\d+\b", sentence))
+            m = re.search(r"every task except ((?:\d\d\.\d+(?:,\s*|\s+and\s+|\s+or\s+)?)+)",
+                          sentence)
+            if m:
+                named = {t["id"] for t in visible} - set(re.findall(r"\d\d\.\d+", m.group(1)))
+            each = re.search(r"(\d+) points each", sentence)
+            if each:
+                for task in named - set(each_points):
+                    each_points[task] = float(each.group(1))
+            if named:
+                count += 1
+                if named != set(hidden):
+                    problems.append(f"{where}: names hidden checks of "
+                                    f"{', '.join(sorted(named))}; {rubric_name} has them of "
+                                    f"{', '.join(sorted(hidden))}")
+            for task, pts in sorted(each_points.items()):
+                count += 1
+                if hidden.get(task) != pts:
+                    problems.append(f"{where}: {pts:g} hidden points of Task {task} here and "
+                                    f"{hidden.get(task, 0):g} in {rubric_name}")
+        if hidden and not said:
+            problems.append(f"{name}: never says that {rubric_name} has "
+                            f"{sum(hidden.values()):g} points of hidden checks "
+                            f"({', '.join(sorted(hidden))})")
+    return problems, count
+
+
+def hidden_statements(lines):
+    """The sentences of a handout that speak of hidden checks, each with its first line."""
+    found, para, start = [], [], 0
+    for i, line in enumerate(lines + [""], 1):
+        if line.strip() and not line.startswith(("|", "```", "#")):
+            if not para:
+                start = i
+            para.append((i, line.strip()))
+            continue
+        text, at = "", []
+        for n, l in para:  # the paragraph as one line, remembering where each line starts
+            at.append((len(text), n))
+            text += l + " "
+        pos = 0
+        for sentence in re.split(r"(?<=[.!?])\s+(?=[A-Z`*])", text.strip()):
+            first = text.index(sentence, pos)
+            pos = first + len(sentence)
+            if re.search(r"hidden checks?\b", sentence, re.I):
+                found.append((max(n for p, n in at if p <= first), sentence))
+        para = []
+    return found
+
+
+def meta_points(args):
+    """The handouts' points tables and hidden points agree with the rubrics (points_problems).
+    With --root DIR it checks the kit under DIR and only prints (exit 1 on any problem);
+    --self-test runs it on the planted fixture tools/fixtures/points/ and passes when it reports
+    exactly the lines of that fixture's expected.txt."""
+    if args.self_test:
+        fixture = ROOT / "tools" / "fixtures" / "points"
+        want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
+                if l.strip()]
+        got, count = points_problems(fixture)
+        print("the check on the planted fixture says:")
+        for g in got:
+            print("  " + g)
+        missed = [w for w in want if w not in got]
+        extra = [g for g in got if g not in want]
+        for w in missed:
+            print("  MISSED (planted, not reported): " + w)
+        for g in extra:
+            print("  UNEXPECTED: " + g)
+        write_meta(args, "points", "planted", not missed and not extra and bool(want),
+                   f"{len(got)} of {len(want)} planted disagreements reported at their "
+                   f"file:line, {len(extra)} unexpected", checks=count)
+    root = Path(args.root).resolve() if args.root else ROOT
+    problems, count = points_problems(root)
+    for p in problems:
+        print(p)
+    if args.root:
+        print(f"{count} statements of points, {len(problems)} problem(s)")
+        sys.exit(1 if problems else 0)
+    labs = len(list(root.glob("tests/*/rubric.json")))
+    write_meta(args, "points", "handouts", not problems,
+               f"{count} statements of points in {labs} handouts checked against their "
+               f"rubrics, {len(problems)} problem(s)", checks=count)
 
 
 def hostile_header(patch):
@@ -1460,7 +1638,7 @@ def main():
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
-                                    "gradescope", "compare", "citations"])
+                                    "gradescope", "compare", "citations", "points"])
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")
@@ -1469,7 +1647,7 @@ def main():
     m.add_argument("--refs")
     m.add_argument("--stage")
     m.add_argument("--out")
-    m.add_argument("--root")  # citations: check the folders under this one instead of the kit
+    m.add_argument("--root")  # citations, points: check the kit under this folder instead
     m.add_argument("--self-test", action="store_true")  # citations, mutant: planted faults
     argv = sys.argv[1:]
     lab_flags = []
