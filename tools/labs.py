@@ -11,6 +11,7 @@ import html
 import json
 import re
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -237,7 +238,8 @@ def cmd_compare(args):
 
 
 INSTRUCTOR_ONLY = (re.compile(r"^solutions/"), re.compile(r"^tests/[^/]+/(hidden|mutants)/"),
-                   re.compile(r"^tests/grader/hostile/"), re.compile(r"^tests/fuzz/"))
+                   re.compile(r"^tests/grader/hostile/"), re.compile(r"^tests/fuzz/"),
+                   re.compile(r"^tools/fixtures/"))
 
 
 def kit_files(root=ROOT):
@@ -268,6 +270,96 @@ def strip_hidden_rubrics(dest):
         rubric.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
 
 
+RELEASE_README = ROOT / "tools" / "release-README.md"
+
+
+def release_readme():
+    """The student release's README.md: tools/release-README.md, each of whose lines
+    '<!-- README.md: NAME -->' becomes the part of the kit's README.md between
+    '<!-- release: NAME -->' and '<!-- /release: NAME -->' (the table of labs, the students'
+    steps), so that what both say is written once."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+
+    def part(m):
+        name = m.group(1)
+        found = re.search(rf"^<!-- release: {re.escape(name)} -->\n(.*?)^<!-- /release: "
+                          rf"{re.escape(name)} -->$", readme, re.S | re.M)
+        if not found:
+            die(f"{shown(RELEASE_README)} includes README.md's part '{name}', which README.md "
+                f"does not mark with <!-- release: {name} --> ... <!-- /release: {name} -->")
+        return found.group(1).rstrip("\n")
+
+    return re.sub(r"^<!-- README\.md: ([\w-]+) -->$", part,
+                  RELEASE_README.read_text(encoding="utf-8"), flags=re.M)
+
+
+# What a student's README must not mention: the instructor's material is not in the release.
+INSTRUCTOR_MATERIAL = [
+    (re.compile(r"mutant", re.I), "the mutants"),
+    (re.compile(r"--solution\b|\bsolutions/"), "the solutions"),
+    (re.compile(r"\brefs\b|--accept"), "the refs command"),
+    (re.compile(r"\bhidden/|/hidden\b"), "the hidden tests' folders"),
+    (re.compile(r"\b(calibrate|hostile|fuzz)\b|tools/labs gradescope|--submission", re.I),
+     "an instructor's command"),
+    (re.compile(r"^#+ .*instructor", re.I), "an instructors' section"),
+]
+
+
+def readme_commands(text):
+    """The tools/labs commands a README names: [(line, command)], from its shell code blocks
+    (no language, or sh; a '#' starts a comment there) and its inline code."""
+    found, block = [], None
+    for i, line in enumerate(text.splitlines(), 1):
+        if line.startswith("```"):
+            block = None if block is not None else line[3:].strip()
+            continue
+        if block in ("", "sh", "shell", "bash", "console"):
+            cmd = line.split("#", 1)[0].strip()
+            if cmd.startswith("tools/labs"):
+                found.append((i, cmd))
+        elif block is None:
+            found += [(i, c.strip()) for c in re.findall(r"`(tools/labs[^`]*)`", line)]
+    return found
+
+
+def release_readme_problems(src, text, ran):
+    """Why a README is not one for students in the release at src: instructor material in it,
+    or a command it names that does not work there. Placeholders in a command (A.png, LAB) are
+    filled in; 'ran' maps commands already run by the caller to their outcome (None: it
+    worked, else why not)."""
+    src, problems = Path(src).resolve(), []
+    for i, line in enumerate(text.splitlines(), 1):
+        for pattern, what in INSTRUCTOR_MATERIAL:
+            m = pattern.search(line)
+            if m:
+                problems.append(f"README.md:{i}: '{m.group(0)}': {what}, which the release "
+                                "does not have")
+    ref = src / "tests" / "03-durer" / "ref" / "cube.png"
+    fill = {"A.png": str(ref), "B.png": str(ref), "LAB": "03-durer"}
+    seen = {}
+    for i, cmd in readme_commands(text):
+        argv = [fill.get(a, a) for a in shlex.split(cmd)[1:]]
+        unknown = [a for a in argv if re.fullmatch(r"[A-Z][A-Z0-9_]*(\.\w+)?", a)]
+        if unknown:
+            problems.append(f"README.md:{i}: `{cmd}`: the check cannot fill in {unknown[0]}")
+            continue
+        key = " ".join(argv)
+        if key not in seen:
+            if key in ran:
+                seen[key] = ran[key]
+            else:
+                r = subprocess.run([src / "tools" / "labs", *argv], cwd=src,
+                                   capture_output=True, text=True, timeout=600)
+                out = (r.stdout + r.stderr).strip()
+                # A lab's program exits 2 while a task is unwritten: that is the starter working.
+                codes = (0, 2) if argv[:1] == ["run"] else (0,)
+                seen[key] = None if r.returncode in codes and "labs: error:" not in out else \
+                    f"exit {r.returncode}: " + (out.splitlines() or [""])[-1][:160]
+        if seen[key]:
+            problems.append(f"README.md:{i}: `{cmd}` does not work in the release ({seen[key]})")
+    return problems, len(seen)
+
+
 def cmd_release(args):
     dest = Path(args.dir).resolve()
     if dest.exists() and any(dest.iterdir()):
@@ -275,8 +367,11 @@ def cmd_release(args):
     if not has_solutions():
         die("this is already a student release")
     say(f"writing the student release to {dest}: no solutions/, hidden/, mutants/ or "
-        "hostile submissions; rubrics without hidden entries")
+        "hostile submissions; rubrics without hidden entries; the students' README.md "
+        f"({shown(RELEASE_README)})")
     copy_kit(dest, lambda f: not any(p.match(f) for p in INSTRUCTOR_ONLY))
+    (dest / "README.md").write_text(release_readme(), encoding="utf-8")
+    (dest / "tools" / RELEASE_README.name).unlink(missing_ok=True)
     strip_hidden_rubrics(dest)
     leaks = solution_leaks(dest)
     for leak in leaks:
@@ -1386,7 +1481,8 @@ def meta_hostile(args):
 
 def meta_release(args):
     """`tools/labs release` writes a tree that builds, tests in student mode, grades the
-    starter at zero with "not implemented" reasons, and holds no line of solution code."""
+    starter at zero with "not implemented" reasons, holds no line of solution code, and has a
+    README for students: no instructor material, and every command it names works there."""
     work = Path(args.out)
     # The leak detector bites: a copy of every solution file is caught.
     planted = work / "planted"
@@ -1445,12 +1541,37 @@ def meta_release(args):
                        f"the release grades hidden entries of {lab['id']}")
         reasons += lab_reasons
     checks += len(reasons)
+    # The students' README: the template filled in, no instructor material, and every command
+    # it names works in the release (test and grade ran above). The planted README
+    # (tools/fixtures/release-readme/) shows the check bites: it must report exactly the lines
+    # of its expected.txt.
+    readme = (src / "README.md").read_text(encoding="utf-8")
+    if readme != release_readme():
+        write_meta(args, "release", "student", False, "the release's README.md is not "
+                   f"{shown(RELEASE_README)} filled in from README.md")
+    ran = {"test": None, **{f"grade {lab['id']}": None for lab in graded}}
+    problems, commands = release_readme_problems(src, readme, ran)
+    if problems:
+        write_meta(args, "release", "student", False, "the release's README.md: " +
+                   "; ".join(problems[:4]))
+    fixture = ROOT / "tools" / "fixtures" / "release-readme"
+    got, _ = release_readme_problems(src, (fixture / "README.md").read_text(encoding="utf-8"),
+                                     ran)
+    want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
+            if l.strip()]
+    if sorted(got) != sorted(want):
+        write_meta(args, "release", "student", False, "the README check on the planted "
+                   f"{shown(fixture / 'README.md')}: missed {[w for w in want if w not in got]}, "
+                   f"unexpected {[g for g in got if g not in want]}")
+    checks += commands + len(want)
     write_meta(args, "release", "student", True,
                f"the release builds; its tools/labs test ran {total} tests in student mode "
                f"({failed} fail on the starters, as they should); no rubric has hidden entries; "
                f"grading the starters of {', '.join(l['id'] for l in graded)} gives 0 "
                f"with {len(reasons)} 'not implemented' reasons; no solution code in it (the "
-               f"detector catches all {nsol} planted solution files)",
+               f"detector catches all {nsol} planted solution files); its README.md is the "
+               f"students', and the {commands} commands it names work there (the check reports "
+               f"all {len(want)} planted faults)",
                checks=checks)
 
 
