@@ -1731,10 +1731,11 @@ def main():
         "classic mistake, as a header (Mutant, Caught-by, Expect) and a diff against one file "
         "of solutions/LAB/ (common/README.md, 'Mutants'). Copy the solution file, put the "
         "mistake in the copy, then: tools/labs mutant 03-durer x-not-flipped --from COPY "
-        "--what 'x is not flipped' --caught-by Unit.Task2_FlipsX --expect 'flip x'. An existing "
-        "patch keeps its header lines unless a flag replaces them; a new one without them asks "
-        "(on a terminal). When an edit to the solution leaves a patch that no longer applies "
-        "(the build says so in one line), --refresh remakes it from the old patch.")
+        "--what 'x is not flipped' --caught-by Unit.Task2_FlipsX --expect 'x not flipped'. "
+        "An existing patch keeps its header lines unless a flag replaces them; a new one "
+        "without them asks (on a terminal). When an edit to the solution leaves a patch that "
+        "no longer applies (the build says so in one line), --refresh remakes it from the old "
+        "patch.")
     mu.add_argument("lab")
     mu.add_argument("name", help="the mutant's name: lower-case words joined by '-'")
     how = mu.add_mutually_exclusive_group(required=True)
