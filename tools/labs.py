@@ -466,9 +466,19 @@ def cmd_gradescope(args):
     staging = out / "autograder"
     source = staging / "source"
     say(f"writing the Gradescope autograder for {lab['id']} to {out}")
-    # The instructor's kit without solutions or the instructor's own checks; hidden variants stay.
-    copy_kit(source, lambda f: not (f.startswith("solutions/") or "/mutants/" in f
-                                    or f.startswith("tests/grader/hostile/")))
+    # The framework and this one lab, without solutions or the instructor's own checks; its
+    # hidden variants stay. Another lab's folders are left out (the build skips a lab that is
+    # not there), and so are the kit's fixtures and fuzz targets.
+    others = [l["id"] for l in manifest()["labs"] if l["id"] != lab["id"]]
+
+    def keep(f):
+        if (f.startswith(("solutions/", "tests/grader/hostile/", "tests/fuzz/", "tools/fixtures/"))
+                or "/mutants/" in f):
+            return False
+        return not any(f.startswith((f"labs/{o}/", f"tests/{o}/", f"handouts/images/{o}/"))
+                       or f == f"handouts/{o}.md" for o in others)
+
+    copy_kit(source, keep)
     leaks = solution_leaks(source)
     if leaks:
         die("solution code in the autograder: " + leaks[0])
@@ -1671,9 +1681,11 @@ def meta_gradescope(args):
                         ("solution", ROOT / "solutions" / lab["id"])):
         sub = fake / "submission"
         shutil.rmtree(sub, ignore_errors=True)
-        sub.mkdir()
+        # The solution as a student's repository would hold it, two folders down.
+        where = sub if who == "starter" else sub / "my-repo" / "labs" / lab["id"]
+        where.mkdir(parents=True)
         for f in lab["student"]:
-            shutil.copyfile(folder / f, sub / f)
+            shutil.copyfile(folder / f, where / f)
         (sub / "notes.txt").write_text("a stray file in the submission, ignored\n")
         r = subprocess.run([fake / "run_autograder"], env=env, capture_output=True, text=True)
         try:
@@ -1691,7 +1703,8 @@ def meta_gradescope(args):
     ok = s0 == 0 and s1 == m1 and m1 > 0
     write_meta(args, "gradescope", lab["id"], ok,
                f"setup.sh built the unpacked zip; run_autograder gave the starter {s0:g} / "
-               f"{m0:g} and the solution {s1:g} / {m1:g}; results.json valid both times",
+               f"{m0:g} and the solution (two folders down) {s1:g} / {m1:g}; results.json "
+               "valid both times",
                checks=2)
 
 
@@ -1711,6 +1724,8 @@ def gradescope_schema_problems(res):
                 p.append(f"tests[{i}].{key} missing or of the wrong type")
         if t.get("status") not in ("passed", "failed"):
             p.append(f"tests[{i}].status is '{t.get('status')}'")
+        if t.get("output_format", "text") not in ("text", "html", "simple_format", "md", "ansi"):
+            p.append(f"tests[{i}].output_format is '{t.get('output_format')}'")
         if t.get("visibility") not in ("visible", "hidden", "after_due_date", "after_published"):
             p.append(f"tests[{i}].visibility is '{t.get('visibility')}'")
         if isinstance(t.get("score"), (int, float)) and isinstance(t.get("max_score"), (int, float)) \

@@ -127,6 +127,11 @@ function(cg_add_lab id)
     set(labdir ${CMAKE_SOURCE_DIR}/labs/${id})
     set(soldir ${CMAKE_SOURCE_DIR}/solutions/${id})
     set(testdir ${CMAKE_SOURCE_DIR}/tests/${id})
+    # A tree with one lab (the Gradescope autograder, tools/labs gradescope) declares them all:
+    # the others are left out.
+    if(NOT EXISTS ${labdir})
+        return()
+    endif()
     # Paths are found at run time (cg/paths.h), not compiled in: see cg_lab_paths().
     set(lab_defs CG_LAB_ID="${id}" "CG_LAB_DATA_DIR=::cg::kitPath(\"labs/${id}/data\")"
                  "CG_LAB_REF_DIR=::cg::kitPath(\"tests/${id}/ref\")")

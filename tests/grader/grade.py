@@ -1024,22 +1024,70 @@ def trace_causes(rubric, report):
                            f"says: {says}")
 
 
+def memory_cap_mb():
+    """Three quarters of the memory this machine or container lets the grader use (its cgroup's
+    limit, else the RAM), so that a task's limit is reached before the container's (a
+    Gradescope container may have less than a rubric's 2048 MB); None when it cannot tell."""
+    for f in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
+        try:
+            text = Path(f).read_text().strip()
+        except OSError:
+            continue
+        if text.isdigit() and int(text) < 1 << 50:  # a number, not "max" or v1's "unlimited"
+            return int(text) * 3 // 4 >> 20
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemTotal:"):
+                return int(line.split()[1]) * 3 // 4 >> 10
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def find_student_files(folder, names, most=20000):
+    """Each student file of the lab in a submission folder, at any depth (a zip of a folder,
+    a repository's layout): {name: path}, the names not found, and a one-line reason when a
+    name is found more than once (which of them is meant is not the grader's to guess).
+    Links are never followed; at most `most` entries are looked at."""
+    files, missing, found = {}, [], {n: [] for n in names}
+    seen = 0
+    for dirpath, dirs, entries in os.walk(folder):
+        dirs[:] = sorted(d for d in dirs if not d.startswith(".")
+                         and not os.path.islink(os.path.join(dirpath, d)))
+        for e in sorted(entries):
+            seen += 1
+            p = Path(dirpath) / e
+            if e in found and p.is_file() and not p.is_symlink():
+                found[e].append(p)
+        if seen > most:
+            break
+    for n in names:
+        if not found[n]:
+            missing.append(n)
+        else:
+            files[n] = found[n][0]
+    twice = [(n, ps) for n, ps in found.items() if len(ps) > 1]
+    if twice:
+        n, ps = twice[0]
+        shown = ", ".join(str(x.relative_to(folder)) for x in ps[:3])
+        return files, missing, (f"the submission has {len(ps)} files named {n} ({shown}"
+                                f"{', ...' if len(ps) > 3 else ''}): keep only the one to grade")
+    return files, missing, None
+
+
 def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
     """Grades `lab` (a manifest entry) from `submission` (a folder) or labs/<id>/. Returns
     the report as a dict; writes artifacts under `out`. Never raises for a submission's fault:
     every failure is a one-line reason in the report."""
     rubric = load_rubric(lab["id"], root)
     limits = rubric["limits"]
+    cap = memory_cap_mb()
+    if cap and int(limits["memory_mb"]) > cap:  # 0 is no limit (a sanitizer's build)
+        limits = dict(limits, memory_mb=cap)
     build = Path(build)
     src_dir = Path(submission) if submission else root / "labs" / lab["id"]
     label = str(submission) if submission else f"labs/{lab['id']}"
-    files, missing = {}, []
-    for name in lab["student"]:
-        p = src_dir / name
-        if p.is_file() and not p.is_symlink():
-            files[name] = p
-        else:
-            missing.append(name)
+    files, missing, ambiguous = find_student_files(src_dir, lab["student"])
     out = Path(out or build / "grade" / lab["id"])
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
@@ -1053,8 +1101,11 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
     os.chmod(scratch, 0o755)
     error, tests, catalogue = None, [], {}
     try:
-        if missing:
-            error = f"the submission has no {', '.join(missing)} (expected in {label}/)"
+        if ambiguous:
+            error = ambiguous
+        elif missing:
+            error = (f"the submission has no {', '.join(missing)} (looked for in {label}/ and "
+                     "the folders in it)")
         else:
             sb = SubmissionBuild(lab, build, scratch, sandbox, root)
             sb.prepare_kit_build()
@@ -1183,6 +1234,34 @@ def _img(path):
     return f'<img src="data:image/png;base64,{data}">'
 
 
+def unpathed(reason):
+    """A reason without its "; see .../diff.png" (or z.png): a page shows the picture itself."""
+    return re.sub(r"; see [^;]*?/(diff|z)\.png", "", reason)
+
+
+def image_tables(check):
+    """HTML tables of a check's pictures: the reference, the output, the picture of the verdict
+    (the difference, or for a Monte Carlo check z.png, its z-score per tile), and the picture
+    of a known mistake the output matches; the images embedded, so a page needs no files."""
+    e = html.escape
+    rows = []
+    for im in check.get("images", []):
+        d = Path(im["dir"])
+        third = ("z-score per tile (red: too bright, blue: too dark)", d / "z.png") \
+            if (d / "z.png").exists() else ("difference (x16)", d / "diff.png")
+        heads = ["reference", "your output", third[0]]
+        cells = [_img(d / "reference.png"), _img(d / "output.png"), _img(third[1])]
+        if im.get("mistake"):  # the evidence for the mistake the reason names
+            heads.append("a known mistake's picture")
+            cells.append(_img(im["mistake"]["picture"]))
+        rows.append(
+            '<table class="img"><tr>' + "".join(f"<th>{h}</th>" for h in heads) + "</tr><tr>"
+            + "".join(f"<td>{x}</td>" for x in cells)
+            + f'</tr><tr><td colspan="{len(heads)}"><b>{e(im["name"])}</b>: '
+            f'{e(im["metric"])}</td></tr></table>')
+    return rows
+
+
 def html_report(report):
     e = html.escape
     rows = []
@@ -1203,25 +1282,10 @@ def html_report(report):
             mark = "&#10003;" if c["passed"] else "&#10007;"
             rows.append(f'<li class="{"pass" if c["passed"] else "fail"}">{mark} '
                         f'<code>{e(c["test"])}</code>'
-                        + (f': {e(re.sub(r"; see [^;]*?/diff.png", "", c["reason"]))}'
+                        + (f': {e(unpathed(c["reason"]))}'
                            if c["reason"] and c["reason"] != t["status"]
                            else "") + "</li>")
-            for im in c.get("images", []):
-                d = Path(im["dir"])
-                # A Monte Carlo check's picture of its verdict is z.png (the z-score of each
-                # tile, legend included); a plain one's is the difference.
-                third = ("z-score per tile", d / "z.png") if (d / "z.png").exists() else \
-                    ("difference (x16)", d / "diff.png")
-                heads = ["reference", "your output", third[0]]
-                cells = [_img(d / "reference.png"), _img(d / "output.png"), _img(third[1])]
-                if im.get("mistake"):  # the evidence for the mistake the reason names
-                    heads.append("a known mistake's picture")
-                    cells.append(_img(im["mistake"]["picture"]))
-                rows.append(
-                    '<table class="img"><tr>' + "".join(f"<th>{h}</th>" for h in heads) +
-                    "</tr><tr>" + "".join(f"<td>{x}</td>" for x in cells) +
-                    f'</tr><tr><td colspan="{len(heads)}"><b>{e(im["name"])}</b>: '
-                    f'{e(im["metric"])}</td></tr></table>')
+            rows += image_tables(c)
         rows.append("</ul>")
     return ("<!doctype html><meta charset='utf-8'>"
             f"<title>{e(report['lab'])}: {report['score']:g} / {report['max_score']:g}</title>"
@@ -1242,17 +1306,36 @@ def html_report(report):
             f"{report['limits']['output_mb']} MB of output.</p>" + "\n".join(rows))
 
 
-def gradescope_results(report):
+def gradescope_results(report, most_pictures=3):
+    """Gradescope's results.json: one test per rubric entry. An entry whose failed checks have
+    pictures is written as HTML (Gradescope's "html" output format) with the pictures embedded,
+    at most `most_pictures` tables of them, since a student there has no files to open."""
     tests = []
     for t in report["tasks"]:
-        out = [t["status"]] if t["status"] else []
-        out += [f"{c['test']}: {c['reason']}" for c in t["checks"]
-                if not c["passed"] and c["reason"] != t["status"]]
-        out += [f"{c['test']}: passed" for c in t["checks"] if c["passed"]]
-        tests.append({"name": f"Task {t['id']}: {t['title']}", "score": t["score"],
-                      "max_score": t["max"],
-                      "status": "passed" if t["score"] >= t["max"] else "failed",
-                      "output": "\n".join(out), "visibility": t["visibility"]})
+        failed = [c for c in t["checks"] if not c["passed"] and c["reason"] != t["status"]]
+        passed = [c for c in t["checks"] if c["passed"]]
+        test = {"name": f"Task {t['id']}: {t['title']}", "score": t["score"],
+                "max_score": t["max"],
+                "status": "passed" if t["score"] >= t["max"] else "failed",
+                "visibility": t["visibility"]}
+        if any(c.get("images") for c in failed):
+            e = html.escape
+            out = [f"<p><b>{e(t['status'])}</b></p>"] if t["status"] else []
+            shown = 0
+            for c in failed:
+                out.append(f"<p>&#10007; <code>{e(c['test'])}</code>: {e(unpathed(c['reason']))}"
+                           "</p>")
+                more = image_tables(c)[:max(0, most_pictures - shown)]
+                out += more
+                shown += len(more)
+            out += [f"<p>&#10003; <code>{e(c['test'])}</code>: passed</p>" for c in passed]
+            test.update(output="\n".join(out), output_format="html")
+        else:
+            out = [t["status"]] if t["status"] else []
+            out += [f"{c['test']}: {c['reason']}" for c in failed]
+            out += [f"{c['test']}: passed" for c in passed]
+            test["output"] = "\n".join(out)
+        tests.append(test)
     return {"score": report["score"], "tests": tests, "visibility": "visible",
             "stdout_visibility": "hidden"}
 
