@@ -228,6 +228,24 @@ if(CG_HAVE_SOLUTIONS)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points
                      --root ${CMAKE_SOURCE_DIR}/tools/fixtures/points)
     set_tests_properties(meta.points.planted_fails PROPERTIES WILL_FAIL TRUE)
+    # Each lab's task ids agree with its rubric's visible tasks: its driver's TaskSurvey, its
+    # handout's '## Task NN.k' headings and its student files' opening comments (tools/labs.py,
+    # tasks_problems). One test per lab, labelled with it, so that tools/labs test LAB runs it;
+    # the planted fixture (tools/fixtures/tasks/) proves it bites, as the citations' does.
+    get_property(cg_labs GLOBAL PROPERTY CG_LABS)
+    foreach(lab IN LISTS cg_labs)
+        add_test(NAME meta.tasks.${lab}
+                 COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta tasks
+                         --lab ${lab})
+        set_tests_properties(meta.tasks.${lab} PROPERTIES LABELS "meta;${lab}" TIMEOUT 900)
+    endforeach()
+    add_test(NAME meta.tasks.planted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta tasks
+                     --self-test)
+    add_test(NAME meta.tasks.planted_fails
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta tasks
+                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/tasks)
+    set_tests_properties(meta.tasks.planted_fails PROPERTIES WILL_FAIL TRUE)
     # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
     # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
     # not rebuilt, a context that no longer applies) must fail for that fault's own reason,
@@ -244,7 +262,7 @@ if(CG_HAVE_SOLUTIONS)
     set_tests_properties(meta.release meta.gradescope meta.compare_exit_codes meta.citations
                          meta.citations.planted meta.citations.planted_fails
                          meta.mutants.planted meta.points meta.points.planted
-                         meta.points.planted_fails
+                         meta.points.planted_fails meta.tasks.planted meta.tasks.planted_fails
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

@@ -1033,6 +1033,8 @@ def cmd_meta(args):
         meta_citations(args)
     elif args.kind == "points":
         meta_points(args)
+    elif args.kind == "tasks":
+        meta_tasks(args)
     elif args.kind == "compare":
         # The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable.
         ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
@@ -1448,6 +1450,172 @@ def meta_points(args):
                f"rubrics, {len(problems)} problem(s)", checks=count)
 
 
+TASK_ID = r"\d\d\.\d+"
+
+
+def code_part(line):
+    """A C++ line without its // comment (a // inside a string literal is kept)."""
+    in_string = False
+    for i, c in enumerate(line):
+        if c == '"' and (i == 0 or line[i - 1] != "\\"):
+            in_string = not in_string
+        elif not in_string and line.startswith("//", i):
+            return line[:i]
+    return line
+
+
+def banner_lines(lines):
+    """The student file's opening comment (after a GLSL '#version' line): (line number, text)."""
+    out = []
+    for i, line in enumerate(lines, 1):
+        s = line.strip()
+        if s.startswith("//"):
+            out.append((i, s[2:]))
+        elif not (s.startswith("#version") and not out):
+            break
+    return out
+
+
+def tasks_problems(root, labs):
+    """Where a lab's task ids disagree with its rubric (meta.tasks). The rubric's visible tasks
+    (tests/LAB/rubric.json) are the source. The driver (labs/LAB/main.cpp and the lab's other
+    given C++) may name only those ids, in string literals, and must probe each: a brace group
+    that holds an id literal and some other literal is a probe entry ({"03.1", "title", ...},
+    or a table row such as lab 33's {Shader::Phong, "phong", "33.3", ...}); a group of ids
+    alone is a list (tasks.skip, tasks.written). The handout, handouts/LAB.md, heads each task
+    '## Task NN.k: ...', once and no other. A student file's opening comment may name only the
+    rubric's ids (a list line '//   03.1 name ...' or 'Task(s) NN.k'). Titles are worded
+    differently in each place on purpose and are not compared. Returns the problems, each
+    'file:line: ...', and how many ids were checked."""
+    problems, count = [], 0
+    id_re = re.compile(rf'"({TASK_ID})"')
+    literal_re = re.compile(r'"((?:[^"\\]|\\.)*)"')
+    for lab in sorted(labs, key=lambda l: l["id"]):
+        lab_id = lab["id"]
+        rubric_name = f"tests/{lab_id}/rubric.json"
+        try:
+            rubric = grader.load_rubric(lab_id, root)
+        except grader.RubricError as e:
+            problems.append(str(e).replace(str(root) + "/", ""))
+            continue
+        visible = {t["id"] for t in rubric["tasks"] if t["visibility"] != "hidden"}
+        folder = root / "labs" / lab_id
+        student = set(lab["student"])
+
+        # The driver: every id literal is a rubric task; every rubric task has a probe entry.
+        probed, survey_at = set(), f"labs/{lab_id}/main.cpp:1"
+        given = sorted(p for p in folder.glob("*") if p.suffix in (".cpp", ".h")
+                       and p.name not in student)
+        for p in given:
+            name = p.relative_to(root)
+            for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):
+                code = code_part(line)
+                for group in re.findall(r"\{([^{}]*)", code):
+                    literals = literal_re.findall(group)
+                    ids = [s for s in literals if re.fullmatch(TASK_ID, s)]
+                    for task in ids:
+                        count += 1
+                        if task not in visible:
+                            problems.append(f"{name}:{i}: Task {task} is not a task of "
+                                            f"{rubric_name} ({', '.join(sorted(visible))})")
+                    if ids and len(ids) < len(literals):
+                        probed.update(ids)
+                if re.search(r"\bTaskSurvey\(", code) and p.name == "main.cpp":
+                    survey_at = f"{name}:{i}"
+                m = re.search(r'TaskSurvey\(\s*"([^"]*)"', code)
+                if m and m.group(1) != lab_id:
+                    problems.append(f"{name}:{i}: the TaskSurvey is of '{m.group(1)}', "
+                                    f"not {lab_id}")
+        for task in sorted(visible - probed):
+            problems.append(f"{survey_at}: Task {task} of {rubric_name} has no TaskSurvey "
+                            "entry")
+
+        # The handout: one '## Task NN.k' heading per rubric task, and no other.
+        handout = root / "handouts" / f"{lab_id}.md"
+        headed = {}
+        if not handout.is_file():
+            problems.append(f"{rubric_name}: no handout handouts/{lab_id}.md")
+        else:
+            for i, line in enumerate(handout.read_text(encoding="utf-8").splitlines(), 1):
+                m = re.match(rf"##\s+Task\s+({TASK_ID})\b", line)
+                if not m:
+                    continue
+                count += 1
+                task, where = m.group(1), f"handouts/{lab_id}.md:{i}"
+                if task not in visible:
+                    problems.append(f"{where}: heading of Task {task}, which is not a task of "
+                                    f"{rubric_name}")
+                elif task in headed:
+                    problems.append(f"{where}: a second heading of Task {task} (the first is "
+                                    f"line {headed[task]})")
+                else:
+                    headed[task] = i
+            first = min(headed.values(), default=1)
+            for task in sorted(visible - set(headed)):
+                problems.append(f"handouts/{lab_id}.md:{first}: Task {task} of {rubric_name} has no "
+                                f"'## Task {task}: ...' heading")
+
+        # Each student file's opening comment names only rubric tasks.
+        for fname in lab["student"]:
+            p = folder / fname
+            if not p.is_file():
+                continue  # the build, not this check, says a student file is missing
+            for i, text in banner_lines(p.read_text(encoding="utf-8").splitlines()):
+                named = re.findall(rf"^\s+({TASK_ID})\s", text)
+                for m in re.finditer(rf"\b[Tt]asks?\s+((?:{TASK_ID})"
+                                     rf"(?:\s*(?:-|–|,|and|to)\s*{TASK_ID})*)", text):
+                    named += re.findall(TASK_ID, m.group(1))
+                for task in named:
+                    count += 1
+                    if task not in visible:
+                        problems.append(f"labs/{lab_id}/{fname}:{i}: the opening comment names "
+                                        f"Task {task}, which is not a task of {rubric_name}")
+    return problems, count
+
+
+def meta_tasks(args):
+    """Every lab's task ids agree with its rubric (tasks_problems): the driver's TaskSurvey,
+    the handout's headings and the student files' opening comments; --lab LAB checks one
+    lab (CTest's meta.tasks.LAB, labelled with the lab). With --root DIR it checks
+    the kit under DIR (its labs listed in DIR/labs.json, as the build's manifest lists them) and
+    only prints (exit 1 on any problem); --self-test runs it on the planted fixture
+    tools/fixtures/tasks/ and passes when it reports exactly the lines of its expected.txt."""
+    def labs_of(root):
+        path = root / "labs.json" if root != ROOT else BUILD / "labs.json"
+        return json.loads(path.read_text(encoding="utf-8"))["labs"]
+
+    if args.self_test:
+        fixture = ROOT / "tools" / "fixtures" / "tasks"
+        want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
+                if l.strip()]
+        got, count = tasks_problems(fixture, labs_of(fixture))
+        print("the check on the planted fixture says:")
+        for g in got:
+            print("  " + g)
+        missed = [w for w in want if w not in got]
+        extra = [g for g in got if g not in want]
+        for w in missed:
+            print("  MISSED (planted, not reported): " + w)
+        for g in extra:
+            print("  UNEXPECTED: " + g)
+        write_meta(args, "tasks", "planted", not missed and not extra and bool(want),
+                   f"{len(got)} of {len(want)} planted disagreements reported at their "
+                   f"file:line, {len(extra)} unexpected", checks=count)
+    root = Path(args.root).resolve() if args.root else ROOT
+    labs = [l for l in labs_of(root) if not args.lab or l["id"] == args.lab]
+    if not labs:
+        die(f"meta tasks: no lab '{args.lab}' in the manifest")
+    problems, count = tasks_problems(root, labs)
+    for p in problems:
+        print(p)
+    if args.root:
+        print(f"{count} task ids, {len(problems)} problem(s)")
+        sys.exit(1 if problems else 0)
+    write_meta(args, "tasks", args.lab or "labs", not problems,
+               f"{count} task ids in {len(labs)} lab(s)' driver, handout and student files "
+               f"checked against the rubric, {len(problems)} problem(s)", checks=count)
+
+
 def hostile_header(patch):
     """A hostile patch's header: 'Key: value' lines before the first blank line (Hostile, Zero,
     Reason; optionally Timeout, Memory, Settle, Secret, Cause and Mistake). See
@@ -1843,7 +2011,7 @@ def main():
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
-                                    "gradescope", "compare", "citations", "points"])
+                                    "gradescope", "compare", "citations", "points", "tasks"])
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")
@@ -1852,7 +2020,7 @@ def main():
     m.add_argument("--refs")
     m.add_argument("--stage")
     m.add_argument("--out")
-    m.add_argument("--root")  # citations, points: check the kit under this folder instead
+    m.add_argument("--root")  # citations, points, tasks: check the kit under this folder instead
     m.add_argument("--self-test", action="store_true")  # citations, mutant: planted faults
     argv = sys.argv[1:]
     lab_flags = []
