@@ -163,21 +163,36 @@ def cmd_gallery(args):
 
 
 def cmd_test(args):
+    """Every test and meta-check, or with LAB only that lab's: its targets (the manifest's
+    check_target) are built and the CTest tests labelled with its id are run."""
     start = time.time()
-    build_targets()
+    lab = None
+    if args.lab:
+        lab = find_lab(args.lab)
+        if "check_target" not in lab:  # a build folder configured before the manifest had it
+            if run(["cmake", BUILD], stdout=subprocess.DEVNULL) != 0:
+                die("cmake could not reconfigure the build (see the messages above)")
+            lab = find_lab(args.lab)
+        build_targets([lab["check_target"]])
+    else:
+        build_targets()
     meta_dir = BUILD / "meta"
     shutil.rmtree(meta_dir, ignore_errors=True)
+    ctest = ["ctest", "--test-dir", BUILD, "-j", JOBS, "--output-on-failure"]
+    if lab:
+        ctest += ["-L", f"^{lab['id']}$"]
     if has_solutions():
-        say("running every test: framework, solutions, and the meta-checks "
+        say(f"running {lab['id']}'s tests: its solution and starter checks and its meta-checks "
+            "(mutants, references, rubric, grader, task ids)" if lab else
+            "running every test: framework, solutions, and the meta-checks "
             "(starters, mutants, references, student release)")
-        ctest = ["ctest", "--test-dir", BUILD, "-LE", "student", "-j", JOBS,
-                 "--output-on-failure", "--timeout", "300"]
+        ctest += ["-LE", "student", "--timeout", "300"]
     else:
-        say("student release: running the framework tests and your labs' tests")
-        ctest = ["ctest", "--test-dir", BUILD, "-j", JOBS, "--output-on-failure"]
+        say(f"student release: running {lab['id']}'s tests" if lab else
+            "student release: running the framework tests and your labs' tests")
     rc = run(ctest)
     report_meta(meta_dir)
-    say(f"tools/labs test took {time.time() - start:.0f} s; "
+    say(f"tools/labs test{' ' + lab['id'] if lab else ''} took {time.time() - start:.0f} s; "
         + ("all passed" if rc == 0 else "SOME CHECKS FAILED (see above)"))
     sys.exit(0 if rc == 0 else 1)
 
@@ -1954,7 +1969,10 @@ def main():
     r.add_argument("--solution", action="store_true", help="the instructor's solution instead")
     r.add_argument("flags", nargs="*", help="after --: the lab's own flags (try -- --help)")
     sub.add_parser("gallery", help="every lab's solution on its default scene: build/gallery/")
-    sub.add_parser("test", help="build and run every test and the meta-checks")
+    t = sub.add_parser("test", help="build and run every test and the meta-checks, or only "
+                       "one lab's: tools/labs test 03-durer")
+    t.add_argument("lab", nargs="?", help="lab id, number or name: only that lab's targets, "
+                   "tests and meta-checks")
     g = sub.add_parser("grade", help="grade a lab: points per task and a reason per failed check")
     g.add_argument("lab")
     g.add_argument("--submission", metavar="DIR", help="a folder with the student files "

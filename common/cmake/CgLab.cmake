@@ -522,18 +522,30 @@ function(_cg_lab_meta_checks id nn student_names)
     endforeach()
 endfunction()
 
-# build/labs.json: what tools/labs needs to know about each lab (gallery, run, grade).
+# build/labs.json: what tools/labs needs to know about each lab (gallery, run, grade, test).
+# Each lab also gets a target labNN_check: every labNN* target that `all` builds (each flavour,
+# its tests and mutants) and the compare tool, which is what the lab's CTest tests need
+# (tools/labs test LAB builds it; the manifest names it as "check_target").
 function(cg_write_lab_manifest)
     get_property(labs GLOBAL PROPERTY CG_LABS)
+    get_property(all_targets DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
     set(entries "")
     foreach(id IN LISTS labs)
         string(REGEX MATCH "^[0-9][0-9]" nn "${id}")
+        add_custom_target(lab${nn}_check)
+        add_dependencies(lab${nn}_check cg-compare)
+        foreach(t IN LISTS all_targets)
+            get_target_property(excluded ${t} EXCLUDE_FROM_ALL)
+            if(t MATCHES "^lab${nn}(_|$)" AND NOT excluded)
+                add_dependencies(lab${nn}_check ${t})
+            endif()
+        endforeach()
         get_property(title GLOBAL PROPERTY CG_LAB_${id}_TITLE)
         get_property(picture GLOBAL PROPERTY CG_LAB_${id}_PICTURE)
         get_property(student GLOBAL PROPERTY CG_LAB_${id}_STUDENT)
         string(REPLACE ";" "\", \"" student "${student}")
         string(REPLACE "\"" "\\\"" title "${title}")
-        list(APPEND entries "  {\"id\": \"${id}\", \"number\": \"${nn}\", \"title\": \"${title}\", \"picture\": \"${picture}\", \"student\": [\"${student}\"]}")
+        list(APPEND entries "  {\"id\": \"${id}\", \"number\": \"${nn}\", \"title\": \"${title}\", \"picture\": \"${picture}\", \"student\": [\"${student}\"], \"check_target\": \"lab${nn}_check\"}")
     endforeach()
     string(REPLACE ";" ",\n" entries "${entries}")
     file(WRITE ${CMAKE_BINARY_DIR}/labs.json
