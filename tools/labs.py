@@ -221,16 +221,19 @@ def cmd_grade(args):
     if args.submission and not Path(args.submission).is_dir():
         die(f"--submission {args.submission}: no such folder")
     build_targets(["cg"])
-    say(f"grading {lab['id']} from {args.submission or 'labs/' + lab['id']} "
+    if args.task and not re.fullmatch(r"\d\d\.\d+", args.task):
+        die(f"--task {args.task}: a task id is of the form NN.k, such as 03.2")
+    say(f"grading {lab['id']}" + (f" Task {args.task}" if args.task else "")
+        + f" from {args.submission or 'labs/' + lab['id']} "
         "(each task in its own process, with time, memory and output limits)")
     try:
-        report = grader.grade(lab, args.submission, BUILD, args.out)
+        report = grader.grade(lab, args.submission, BUILD, args.out, task=args.task)
     except grader.RubricError as e:
         die(str(e))
     except Exception as e:  # the grader's own failure: one line, never a traceback
         die(f"the grader failed ({type(e).__name__}): {e}")
     out = Path(args.out or BUILD / "grade" / lab["id"])
-    formats = {args.format, "text"}
+    formats = {args.format, "text", "html"}  # report.html always: the handouts point to it
     written = grader.write_reports(report, out, formats)
     sys.stdout.write(grader.text_report(report))
     for w in written:
@@ -1977,7 +1980,11 @@ def main():
     g.add_argument("lab")
     g.add_argument("--submission", metavar="DIR", help="a folder with the student files "
                    "(default: labs/LAB); only the lab's student files are taken from it")
-    g.add_argument("--format", choices=["text", "html", "gradescope"], default="text")
+    g.add_argument("--format", choices=["text", "html", "gradescope"], default="text",
+                   help="besides report.txt and report.html (always written): gradescope "
+                   "writes results.json too")
+    g.add_argument("--task", metavar="NN.k", help="grade only this task's rubric entries "
+                   "(visible and hidden): --task 03.2")
     g.add_argument("--out", metavar="DIR", help="where reports go (default build/grade/LAB)")
     c = sub.add_parser("compare", help="compare two images as the grader does "
                        "(exit 0 pass, 1 fail, 2 unreadable)")

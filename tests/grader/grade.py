@@ -1075,11 +1075,20 @@ def find_student_files(folder, names, most=20000):
     return files, missing, None
 
 
-def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
+def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=None):
     """Grades `lab` (a manifest entry) from `submission` (a folder) or labs/<id>/. Returns
     the report as a dict; writes artifacts under `out`. Never raises for a submission's fault:
-    every failure is a one-line reason in the report."""
+    every failure is a one-line reason in the report. With `task` ("03.2"), only the rubric's
+    entries of that id (visible and hidden) are graded, and the report says so."""
     rubric = load_rubric(lab["id"], root)
+    entries = len(rubric["tasks"])
+    if task:
+        chosen = [t for t in rubric["tasks"] if t["id"] == task]
+        if not chosen:
+            ids = sorted({t["id"] for t in rubric["tasks"]})
+            raise RubricError(f"tests/{lab['id']}/rubric.json has no Task {task}; its tasks "
+                              f"are {', '.join(ids)}")
+        rubric = dict(rubric, tasks=chosen)
     limits = rubric["limits"]
     cap = memory_cap_mb()
     if cap and int(limits["memory_mb"]) > cap:  # 0 is no limit (a sanitizer's build)
@@ -1094,7 +1103,8 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT):
     sandbox = Sandbox()
     report = {"lab": lab["id"], "title": lab["title"], "submission": label, "tasks": [],
               "limits": limits, "started": time.strftime("%Y-%m-%d %H:%M:%S"),
-              "hidden_points": rubric.get("hidden_points", 0),
+              "hidden_points": rubric.get("hidden_points", 0) if not task else 0,
+              "only_task": task, "rubric_entries": entries,
               "sandbox": "bubblewrap" if sandbox.ok else
               f"none: {sandbox.why}; graded with the process limits alone"}
     scratch = Path(tempfile.mkdtemp(prefix=f"cg-grade-{lab['id']}-"))
@@ -1211,8 +1221,18 @@ def score_context(report):
     return f"{report['score']:g} / {report['max_score']:g} points"
 
 
+def only_task_note(report):
+    """'' for a whole grade; for `grade --task`, which entries were graded of how many."""
+    if not report.get("only_task"):
+        return ""
+    return (f"only Task {report['only_task']} graded ({len(report['tasks'])} of the rubric's "
+            f"{report['rubric_entries']} entries; the score is out of that task's points)")
+
+
 def text_report(report):
     lines = [f"{report['lab']}: {score_context(report)} (graded {report['submission']})"]
+    if only_task_note(report):
+        lines.append(f"  {only_task_note(report)}")
     if not report.get("sandbox", "bubblewrap").startswith("bubblewrap"):
         lines.append(f"  sandbox: {report['sandbox']}")
     for t in report["tasks"]:
@@ -1299,6 +1319,7 @@ def html_report(report):
             f"<h1>{e(report['lab'])}: {e(report['title'])}</h1>"
             f"<p><b>{e(score_context(report))}</b> for "
             f"<code>{e(report['submission'])}</code>, graded {e(report['started'])}. "
+            + (f"<p><b>{e(only_task_note(report))}</b></p>" if only_task_note(report) else "")
             + (f"<p class='status'>sandbox: {e(report['sandbox'])}</p>"
                if not report.get("sandbox", "bubblewrap").startswith("bubblewrap") else "") +
             f"<p>Limits per task: {report['limits']['timeout_s']} s, "
