@@ -268,6 +268,9 @@ if(CG_HAVE_SOLUTIONS)
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the
     # short ones instead of after them: begun last, they were the suite's last minute alone.
     set_tests_properties(meta.release PROPERTIES RESOURCE_LOCK xvfb COST 1000)
+    # The release is built from scratch at another path (about 470 s on a fresh 2-core clone,
+    # most of it compiling): a time-out that a busy machine reaches is a false red.
+    set_tests_properties(meta.release PROPERTIES TIMEOUT 1800)
     set_tests_properties(meta.gradescope PROPERTIES COST 900)
     # The parsers of untrusted input under libFuzzer (lab 03's model parser is the solution's).
     include(tests/fuzz/Fuzz.cmake)
