@@ -1193,6 +1193,28 @@ def meta_mutant_planted(args):
                if not problems else f"{len(problems)} problem(s)", checks=checks)
 
 
+def planted_self_test(args, kind, check, what):
+    """A meta-check's --self-test: runs `check` (a folder -> (problems, count)) on the planted
+    fixture tools/fixtures/<kind>/ and passes only when it reports exactly the lines of that
+    fixture's expected.txt: every planted problem, and nothing else."""
+    fixture = ROOT / "tools" / "fixtures" / kind
+    want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
+            if l.strip()]
+    got, count = check(fixture)
+    print("the check on the planted fixture says:")
+    for g in got:
+        print("  " + g)
+    missed = [w for w in want if w not in got]
+    extra = [g for g in got if g not in want]
+    for w in missed:
+        print("  MISSED (planted, not reported): " + w)
+    for g in extra:
+        print("  UNEXPECTED: " + g)
+    write_meta(args, kind, "planted", not missed and not extra and bool(want),
+               f"{len(got)} of {len(want)} planted {what} reported at their file:line, "
+               f"{len(extra)} unexpected", checks=count)
+
+
 def meta_citations(args):
     """Every citation of the book names something it has (common/README.md: Citations). A section
     (§N, §N.M, §N.M.K, and the far end of a range such as §7.6-7.10 or a list after §§) must
@@ -1264,22 +1286,7 @@ def meta_citations(args):
         return problems, count
 
     if args.self_test:
-        fixture = ROOT / "tools" / "fixtures" / "citations"
-        want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
-                if l.strip()]
-        got, count = check(fixture)
-        print("the check on the planted fixture says:")
-        for g in got:
-            print("  " + g)
-        missed = [w for w in want if w not in got]
-        extra = [g for g in got if g not in want]
-        for w in missed:
-            print("  MISSED (planted, not reported): " + w)
-        for g in extra:
-            print("  UNEXPECTED: " + g)
-        write_meta(args, "citations", "planted", not missed and not extra and bool(want),
-                   f"{len(got)} of {len(want)} planted bad citations reported at their "
-                   f"file:line, {len(extra)} unexpected", checks=count)
+        planted_self_test(args, "citations", check, "bad citations")
     root = Path(args.root).resolve() if args.root else ROOT
     problems, count = check(root)
     for p in problems:
@@ -1439,22 +1446,7 @@ def meta_points(args):
     --self-test runs it on the planted fixture tools/fixtures/points/ and passes when it reports
     exactly the lines of that fixture's expected.txt."""
     if args.self_test:
-        fixture = ROOT / "tools" / "fixtures" / "points"
-        want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
-                if l.strip()]
-        got, count = points_problems(fixture)
-        print("the check on the planted fixture says:")
-        for g in got:
-            print("  " + g)
-        missed = [w for w in want if w not in got]
-        extra = [g for g in got if g not in want]
-        for w in missed:
-            print("  MISSED (planted, not reported): " + w)
-        for g in extra:
-            print("  UNEXPECTED: " + g)
-        write_meta(args, "points", "planted", not missed and not extra and bool(want),
-                   f"{len(got)} of {len(want)} planted disagreements reported at their "
-                   f"file:line, {len(extra)} unexpected", checks=count)
+        planted_self_test(args, "points", points_problems, "disagreements")
     root = Path(args.root).resolve() if args.root else ROOT
     problems, count = points_problems(root)
     for p in problems:
@@ -1603,22 +1595,8 @@ def meta_tasks(args):
         return json.loads(path.read_text(encoding="utf-8"))["labs"]
 
     if args.self_test:
-        fixture = ROOT / "tools" / "fixtures" / "tasks"
-        want = [l for l in (fixture / "expected.txt").read_text(encoding="utf-8").splitlines()
-                if l.strip()]
-        got, count = tasks_problems(fixture, labs_of(fixture))
-        print("the check on the planted fixture says:")
-        for g in got:
-            print("  " + g)
-        missed = [w for w in want if w not in got]
-        extra = [g for g in got if g not in want]
-        for w in missed:
-            print("  MISSED (planted, not reported): " + w)
-        for g in extra:
-            print("  UNEXPECTED: " + g)
-        write_meta(args, "tasks", "planted", not missed and not extra and bool(want),
-                   f"{len(got)} of {len(want)} planted disagreements reported at their "
-                   f"file:line, {len(extra)} unexpected", checks=count)
+        planted_self_test(args, "tasks", lambda f: tasks_problems(f, labs_of(f)),
+                          "disagreements")
     root = Path(args.root).resolve() if args.root else ROOT
     labs = [l for l in labs_of(root) if not args.lab or l["id"] == args.lab]
     if not labs:
