@@ -74,6 +74,19 @@ include(GoogleTest)
 include(common/cmake/Dependencies.cmake)
 include(common/cmake/CgLab.cmake)
 
+# A meta-check's planted fixture (tools/fixtures/KIND/) proves the check bites: the self-test
+# wants exactly the fixture's expected.txt (meta.KIND.planted), and the plain check run on the
+# fixture must fail (meta.KIND.planted_fails).
+function(cg_planted_meta_check kind)
+    add_test(NAME meta.${kind}.planted
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta ${kind}
+                     --self-test)
+    add_test(NAME meta.${kind}.planted_fails
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta ${kind}
+                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/${kind})
+    set_tests_properties(meta.${kind}.planted_fails PROPERTIES WILL_FAIL TRUE)
+endfunction()
+
 # The student release has no solutions/ folder: it must still configure, build and test.
 if(EXISTS ${CMAKE_SOURCE_DIR}/solutions)
     set(CG_HAVE_SOLUTIONS ON)
@@ -209,25 +222,13 @@ if(CG_HAVE_SOLUTIONS)
     # must fail.
     add_test(NAME meta.citations
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations)
-    add_test(NAME meta.citations.planted
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
-                     --self-test)
-    add_test(NAME meta.citations.planted_fails
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations
-                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/citations)
-    set_tests_properties(meta.citations.planted_fails PROPERTIES WILL_FAIL TRUE)
+    cg_planted_meta_check(citations)
     # Each handout's points table, and what it says of hidden checks, agrees with its lab's
     # rubric (tools/labs.py, points_problems); the planted fixture (tools/fixtures/points/)
     # proves it bites, as the citations' does.
     add_test(NAME meta.points
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points)
-    add_test(NAME meta.points.planted
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points
-                     --self-test)
-    add_test(NAME meta.points.planted_fails
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points
-                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/points)
-    set_tests_properties(meta.points.planted_fails PROPERTIES WILL_FAIL TRUE)
+    cg_planted_meta_check(points)
     # Each lab's task ids agree with its rubric's visible tasks: its driver's TaskSurvey, its
     # handout's '## Task NN.k' headings and its student files' opening comments (tools/labs.py,
     # tasks_problems). One test per lab, labelled with it, so that tools/labs test LAB runs it;
@@ -239,13 +240,7 @@ if(CG_HAVE_SOLUTIONS)
                          --lab ${lab})
         set_tests_properties(meta.tasks.${lab} PROPERTIES LABELS "meta;${lab}" TIMEOUT 900)
     endforeach()
-    add_test(NAME meta.tasks.planted
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta tasks
-                     --self-test)
-    add_test(NAME meta.tasks.planted_fails
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta tasks
-                     --root ${CMAKE_SOURCE_DIR}/tools/fixtures/tasks)
-    set_tests_properties(meta.tasks.planted_fails PROPERTIES WILL_FAIL TRUE)
+    cg_planted_meta_check(tasks)
     # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
     # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
     # not rebuilt, a context that no longer applies) must fail for that fault's own reason,
