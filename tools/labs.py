@@ -1713,6 +1713,13 @@ def meta_hostile(args):
                             f"{said.strip()[:200]}")
     for p in problems:
         print("  " + p)
+    for t in report["tasks"] if problems else []:
+        # What the change itself said it did (a hostile patch prints "hostile: ..." lines).
+        log = out / t.get("log", "-")
+        said = [l for l in log.read_text(encoding="utf-8", errors="replace").splitlines()
+                if l.startswith("hostile:")] if log.is_file() else []
+        for l in said[:4]:
+            print(f"  Task {t['id']} log: {l[:300]}")
     write_meta(args, "hostile", name, not problems,
                f"'{head['Hostile']}': graded in {elapsed:.0f} s, " +
                (f"zero for {' '.join(sorted(zero))} saying '{reason}', full points elsewhere"

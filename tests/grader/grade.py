@@ -663,12 +663,14 @@ class ImageJudge:
             wrote.discard(c["image"])
             ref = self.root / c["ref"]
             if c["kind"] == "estimate":
-                have = (d / "output.exr").is_file() and (d / "output.var.exr").is_file()
+                have = all((d / f).is_file() and not (d / f).is_symlink()
+                           for f in ("output.exr", "output.var.exr"))
                 argv = ["--estimate", ref, d / "output", "--spp", c["spp"], "--reference-spp",
                         c["reference_spp"], "--tile", c["tile"], "--bound", c["z_bound"],
                         "--pictures", d]
             else:
-                have = (d / "output.png").is_file()
+                # Never through a link: scrub() removed those, and one made later is not read.
+                have = (d / "output.png").is_file() and not (d / "output.png").is_symlink()
                 argv = [ref, d / "output.png", "--fail", repr(c["fail_per_channel"]),
                         "--fraction", repr(c["max_fail_fraction"]), "--cap",
                         repr(c["hard_cap"]), "--diff", d / "diff.png"]
