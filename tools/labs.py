@@ -936,6 +936,13 @@ def cmd_mutant(args):
             patch.write_text(old, encoding="utf-8")
         die(str(e) + " (the patch was left as it was)")
     hunks = diff.count("\n@@ ")
+    notes = ROOT / "handouts" / "images" / lab["id"] / "mistakes" / "mistakes.json"
+    if notes.exists() and notes.read_text(encoding="utf-8") != mistake_notes_text(lab["id"]):
+        # What the grader says of a matched picture is the header's words: kept in step here.
+        # A new picture of the mistake is `tools/labs refs --accept`'s to make (and to look at).
+        notes.write_text(mistake_notes_text(lab["id"]), encoding="utf-8")
+        say(f"wrote {shown(notes)} (the mistakes' words; a picture of a new one comes from "
+            f"tools/labs refs {lab['id']} --accept)")
     say(("unchanged: " if text == old else "wrote ") + f"{shown(patch)}: {hunks} hunk(s) "
         f"against solutions/{lab['id']}/{target}, caught by {head['Caught-by']} saying "
         f"'{head['Expect']}'")

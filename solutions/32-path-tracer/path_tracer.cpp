@@ -72,8 +72,11 @@ double lightPdfSolidAngle(double pdfArea, double distance, double cosThetaLight)
 // Task 32.4: the power heuristic, w = pdfA^2 / (pdfA^2 + pdfB^2); the weights of the two
 // strategies sum to 1 wherever either can draw the sample.
 double powerHeuristic(double pdfA, double pdfB) {
-    const double a = pdfA * pdfA, b = pdfB * pdfB;
-    return a + b > 0.0 ? a / (a + b) : 0.0;
+    // As one ratio: pdfA^2 overflows to inf above about 1e154 (inf / inf is NaN) and underflows
+    // to 0 below about 1e-162 (0 / 0); with r = pdfB / pdfA, 1 / (1 + r^2) holds for any two.
+    if (!(pdfA > 0.0)) return 0.0;
+    const double r = pdfB / pdfA;
+    return 1.0 / (1.0 + r * r);
 }
 
 // Task 32.5: the offset. Embree's float hit point is off by a few units in the last place of

@@ -9,6 +9,26 @@ using namespace lab32::testing;
 
 namespace {
 
+// Guards against NaN weights: pA^2 overflows to inf above about 1e154 (and inf / inf is NaN)
+// and underflows to 0 below about 1e-162 (0 / 0). A pdf per steradian grows as r^2 / cos(theta)
+// and is that large at a grazing light sample; one NaN weight turns its pixel NaN.
+TEST(Extremes, Task4_PdfsWhoseSquaresOverflowOrUnderflow) {
+    const char* hint = "Task 32.4: pA^2 / (pA^2 + pB^2) is inf / inf or 0 / 0 at these pdfs; "
+                       "divide through by pA^2 first (one ratio, pB / pA) (§31.18.4)";
+    EXPECT_NEAR(powerHeuristic(1e200, 1e200), 0.5, 1e-12) << hint;
+    EXPECT_NEAR(powerHeuristic(1e-200, 1e-200), 0.5, 1e-12) << hint;
+    EXPECT_NEAR(powerHeuristic(2e180, 1e180), 0.8, 1e-12) << hint;
+    EXPECT_NEAR(powerHeuristic(1e-300, 0.0), 1.0, 1e-12) << hint;
+    for (double a : {1e-300, 1e-170, 1e-3, 1.0, 1e170, 1e300})
+        for (double b : {1e-290, 1e-160, 0.5, 1e160, 1e290}) {
+            const double wa = powerHeuristic(a, b), wb = powerHeuristic(b, a);
+            EXPECT_TRUE(std::isfinite(wa) && wa >= 0.0 && wa <= 1.0)
+                << "w(" << a << ", " << b << ") = " << wa << ". " << hint;
+            EXPECT_NEAR(wa + wb, 1.0, 1e-12) << "w(" << a << ", " << b << ") + w(" << b << ", "
+                                             << a << ") must be 1. " << hint;
+        }
+}
+
 // Guards against self-intersection at scale: the Cornell box shrunk to 2 mm and grown to
 // 200 km. Radiance does not depend on scale, so both must converge to the reference of the
 // 2 m box; a fixed epsilon leaks light at 1e-3 or shadows every surface at 1e5.
