@@ -1,11 +1,6 @@
 #include "cg/rng.h"
-#include <pcg_random.hpp>
 
 namespace cg {
-
-struct Rng::State {
-    pcg32 engine;
-};
 
 namespace {
 // SplitMix64's finalizer: a bijective mix, so distinct inputs give distinct seeds.
@@ -16,14 +11,6 @@ uint64_t mix(uint64_t z) {
 }
 } // namespace
 
-Rng::Rng(uint64_t seed, uint64_t stream) : state_(new State{pcg32(seed, stream)}) {}
-Rng::Rng(const Rng& o) : state_(new State(*o.state_)) {}
-Rng& Rng::operator=(const Rng& o) {
-    *state_ = *o.state_;
-    return *this;
-}
-Rng::~Rng() = default;
-
 Rng Rng::forPixel(uint32_t x, uint32_t y, uint32_t sample, uint64_t seed) {
     // All three pick the state, and the pixel also picks the stream. (Sample and seed alone
     // picked the state once: every pixel then started from the same state on its own stream,
@@ -32,10 +19,6 @@ Rng Rng::forPixel(uint32_t x, uint32_t y, uint32_t sample, uint64_t seed) {
     const uint64_t pixel = (uint64_t(y) << 32) | x;
     return Rng(mix(mix(mix(seed) ^ sample) ^ pixel), mix(pixel));
 }
-
-uint32_t Rng::nextU32() { return state_->engine(); }
-
-float Rng::uniform() { return float(nextU32() >> 8) * 0x1p-24f; }
 
 double Rng::uniformDouble() {
     const uint64_t hi = nextU32() >> 6, lo = nextU32() >> 5; // 26 + 27 = 53 bits
