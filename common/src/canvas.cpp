@@ -21,12 +21,6 @@ void requireFinite(glm::vec2 p, const char* what) {
                                 ": a non-finite point (NaN or infinity) reached the canvas");
 }
 
-// Cairo wants display-encoded colour; the canvas speaks linear RGB like the rest of the kit.
-void setColour(cairo_t* cr, glm::vec3 c) {
-    cairo_set_source_rgb(cr, OIIO::linear_to_sRGB(c.r), OIIO::linear_to_sRGB(c.g),
-                         OIIO::linear_to_sRGB(c.b));
-}
-
 // Sutherland-Hodgman against one edge of the rectangle; keeps the polygon's order.
 std::vector<glm::vec2> clipPolygonEdge(const std::vector<glm::vec2>& in, int axis, float bound,
                                        bool keepBelow) {
@@ -119,7 +113,7 @@ void drawAll(cairo_t* cr, const Canvas& cv, float gridSpacing, int gridMajor, bo
     auto line = [&](glm::vec2 a, glm::vec2 b, glm::vec3 colour, double widthMm) {
         if (!clipSegmentToRect(a, b, lo, hi)) return;
         glm::dvec2 A = dev(a), B = dev(b);
-        setColour(cr, colour);
+        detail::setSourceLinear(cr, colour);
         cairo_set_line_width(cr, widthMm * scale);
         cairo_move_to(cr, A.x, A.y);
         cairo_line_to(cr, B.x, B.y);
@@ -152,7 +146,7 @@ void drawAll(cairo_t* cr, const Canvas& cv, float gridSpacing, int gridMajor, bo
             pts = clipPolygonEdge(pts, 1, lo.y, false);
             pts = clipPolygonEdge(pts, 1, hi.y, true);
             if (pts.size() < 3) continue;
-            setColour(cr, p.colour);
+            detail::setSourceLinear(cr, p.colour);
             glm::dvec2 s = dev(pts[0]);
             cairo_move_to(cr, s.x, s.y);
             for (size_t i = 1; i < pts.size(); ++i) {
@@ -172,14 +166,14 @@ void drawAll(cairo_t* cr, const Canvas& cv, float gridSpacing, int gridMajor, bo
         if (d.centre.x < lo.x || d.centre.y < lo.y || d.centre.x > hi.x || d.centre.y > hi.y)
             continue;
         glm::dvec2 c = dev(d.centre);
-        setColour(cr, d.colour);
+        detail::setSourceLinear(cr, d.colour);
         cairo_arc(cr, c.x, c.y, d.radiusMm * scale, 0, 2 * M_PI);
         cairo_fill(cr);
     }
     for (const auto& l : cv.labels()) {
         if (l.at.x < lo.x || l.at.y < lo.y || l.at.x > hi.x || l.at.y > hi.y) continue;
         glm::dvec2 c = dev(l.at);
-        setColour(cr, l.colour);
+        detail::setSourceLinear(cr, l.colour);
         cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
                                CAIRO_FONT_WEIGHT_NORMAL);
         cairo_set_font_size(cr, l.sizeMm * scale);
@@ -198,6 +192,11 @@ void prepare(const fs::path& target) {
 }
 
 } // namespace
+
+void detail::setSourceLinear(cairo_t* cr, glm::vec3 c) {
+    cairo_set_source_rgb(cr, OIIO::linear_to_sRGB(c.r), OIIO::linear_to_sRGB(c.g),
+                         OIIO::linear_to_sRGB(c.b));
+}
 
 Image detail::imageFromCairoRgb24(cairo_surface_t* surface, cairo_t* cr) {
     cairo_surface_flush(surface);

@@ -83,14 +83,7 @@ Image zPicture(const ImageEstimate& output, const ImageEstimate& reference,
                       y1 = std::min(y0 + tile, a.mean.height);
             double worst = 0.0;
             for (int c = 0; c < 3; ++c) {
-                double diff = 0, var = 0;
-                for (int y = y0; y < y1; ++y)
-                    for (int x = x0; x < x1; ++x) {
-                        diff += a.mean.pixel(x, y)[c] - double(b.mean.pixel(x, y)[c]);
-                        const double vb = b.variance.pixel(x, y)[c];
-                        var += std::max(double(a.variance.pixel(x, y)[c]), floor * vb) + vb;
-                    }
-                const double z = var > 0 ? diff / std::sqrt(var) : (diff == 0 ? 0 : 1e9 * diff);
+                const double z = regionZ(a, b, x0, y0, x1, y1, c, floor).z;
                 if (std::abs(z) > std::abs(worst)) worst = z;
             }
             const float v = float(std::min(1.0, std::abs(worst) / p.zBound));

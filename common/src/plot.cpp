@@ -17,16 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Cairo wants display-encoded colour; the kit speaks linear RGB (IEC 61966-2-1 encoding).
-double encodeSrgb1(double c) {
-    c = std::clamp(c, 0.0, 1.0);
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
-}
-
-void setColour(cairo_t* cr, glm::vec3 c) {
-    cairo_set_source_rgb(cr, encodeSrgb1(c.r), encodeSrgb1(c.g), encodeSrgb1(c.b));
-}
-
 // Okabe and Ito's colour-blind-safe palette (blue, vermillion, bluish green, reddish purple,
 // orange, sky blue, yellow, black), given here as linear RGB.
 const glm::vec3 kPalette[] = {
@@ -208,7 +198,7 @@ Image LogLogPlot::render(int width, int height) const {
     cairo_clip(cr);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     for (const PlotSeries& s : series_) {
-        setColour(cr, s.colour);
+        detail::setSourceLinear(cr, s.colour);
         cairo_set_line_width(cr, 2.0);
         const double dash[] = {7.0, 5.0};
         cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
@@ -262,7 +252,7 @@ Image LogLogPlot::render(int width, int height) const {
         for (size_t i = 0; i < series_.size(); ++i) {
             const PlotSeries& s = series_[i];
             const double yMid = y0 + pad + (i + 0.5) * row;
-            setColour(cr, s.colour);
+            detail::setSourceLinear(cr, s.colour);
             cairo_set_line_width(cr, 2.0);
             const double dash[] = {7.0, 5.0};
             cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);

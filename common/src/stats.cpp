@@ -25,7 +25,16 @@ namespace {
 
 const char* kChannel[3] = {"red", "green", "blue"};
 
-// Region sums in double: mean difference and the variance of the regional averages.
+void checkSize(const Image& i, const Image& ref, const char* what) {
+    if (i.width != ref.width || i.height != ref.height || i.channels < 3)
+        throw InputError(std::string("z-test: the ") + what + " is " + std::to_string(i.width) +
+                         " x " + std::to_string(i.height) + " (" + std::to_string(i.channels) +
+                         " channels), the reference " + std::to_string(ref.width) + " x " +
+                         std::to_string(ref.height));
+}
+
+} // namespace
+
 ZScore regionZ(const ImageEstimate& a, const ImageEstimate& b, int x0, int y0, int x1, int y1,
                int c, double floor) {
     double diff = 0.0, var = 0.0;
@@ -45,16 +54,6 @@ ZScore regionZ(const ImageEstimate& a, const ImageEstimate& b, int x0, int y0, i
         s.z = s.difference == 0.0 ? 0.0 : (s.difference > 0 ? INFINITY : -INFINITY);
     return s;
 }
-
-void checkSize(const Image& i, const Image& ref, const char* what) {
-    if (i.width != ref.width || i.height != ref.height || i.channels < 3)
-        throw InputError(std::string("z-test: the ") + what + " is " + std::to_string(i.width) +
-                         " x " + std::to_string(i.height) + " (" + std::to_string(i.channels) +
-                         " channels), the reference " + std::to_string(ref.width) + " x " +
-                         std::to_string(ref.height));
-}
-
-} // namespace
 
 ZTest zTest(const ImageEstimate& a, const ImageEstimate& b, int tileSize, double floor) {
     checkSize(a.mean, b.mean, "mean");

@@ -63,6 +63,12 @@ struct ZTest {
     }
 };
 
+// The z-score of one channel `c` over the pixels [x0, x1) x [y0, y1): sums in double of the mean
+// difference and of the variances (`floor` as for zTest below). zTest and the grader's z.png
+// both take their numbers from here.
+ZScore regionZ(const ImageEstimate& a, const ImageEstimate& b, int x0, int y0, int x1, int y1,
+               int c, double floor);
+
 // Compares two estimates of the same image over the whole image and over square tiles of
 // `tileSize` pixels (the edge tiles may be smaller). Sizes must match (throws cg::InputError).
 // With varianceFloor = k > 0, each pixel of `a` counts with at least k times the variance of
