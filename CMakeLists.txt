@@ -203,6 +203,16 @@ cg_add_lab(33-shaders
 
 cg_write_lab_manifest()
 
+# A driver copied out of the build's bin/ cannot find the kit (cg-source-root.txt is beside it):
+# one line and exit 1, not an abort (common/src/cli.cpp ends any uncaught exception so).
+if(TARGET lab03_run)
+    add_test(NAME common.driver_away_from_its_build
+             COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:lab03_run>
+                     -DWORK=${CMAKE_BINARY_DIR}/test-output/driver-away
+                     -P ${CMAKE_SOURCE_DIR}/common/cmake/DriverAway.cmake)
+    set_tests_properties(common.driver_away_from_its_build PROPERTIES LABELS "common" TIMEOUT 60)
+endif()
+
 # The student release (tools/labs release into build/release-check) builds, tests in student
 # mode, grades the starter at zero and holds no solution code.
 if(CG_HAVE_SOLUTIONS)

@@ -1,10 +1,38 @@
 #include "cg/cli.h"
 #include "cg/error.h"
 #include "cg/todo.h"
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 
 namespace cg {
+
+namespace {
+
+// An exception that no runMain catches (a default path worked out before it, in a driver's
+// main; one thrown on a worker thread) would abort with a core dump and a C++ runtime message.
+// It ends the program with one line and an exit code instead, as runMain's catches would.
+[[noreturn]] void uncaught() {
+    const char* name = program_invocation_short_name;
+    try {
+        if (const std::exception_ptr e = std::current_exception()) std::rethrow_exception(e);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+        std::_Exit(1);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: internal error: %s\n", name, e.what());
+        std::_Exit(3);
+    } catch (...) {
+    }
+    std::fprintf(stderr, "%s: internal error: the program ended without a reason\n", name);
+    std::_Exit(3);
+}
+
+const std::terminate_handler previous = std::set_terminate(uncaught);
+
+} // namespace
 
 void addCommonFlags(CLI::App& app, CommonFlags& f, unsigned which) {
     if (which & kOut) app.add_option("--out", f.out, "Output folder")->capture_default_str();

@@ -1,4 +1,5 @@
 #include "cg/paths.h"
+#include "cg/error.h"
 
 #include <filesystem>
 #include <fstream>
@@ -22,9 +23,9 @@ std::string kitPath(const std::string& relative) {
         root.clear();
     });
     if (root.empty())
-        throw std::runtime_error("cannot find the kit's source tree: " +
-                                 std::string("cg-source-root.txt is missing beside the "
-                                             "program (rerun cmake to write it)"));
+        throw InputError("cannot find the kit's source tree: cg-source-root.txt is missing "
+                         "beside the program (run it from the build's bin/ folder, or rerun "
+                         "cmake to write it)");
     return root + "/" + relative;
 }
 

@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+# A lab's driver copied away from the build (cmake -P): without cg-source-root.txt beside it, it
+# must stop with one line that names the file and exit 1, and write nothing.
+# Guards against: a default path worked out before runMain throwing past every catch, which
+# aborts with the C++ runtime's "terminate called after throwing" and a core dump.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}/out")
+get_filename_component(name "${DRIVER}" NAME)
+file(COPY "${DRIVER}" DESTINATION "${WORK}")
+execute_process(COMMAND "${WORK}/${name}" --quiet --out "${WORK}/out"
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE ignored)
+string(REGEX MATCHALL "\n" newlines "${err}")
+list(LENGTH newlines lines)
+file(GLOB written "${WORK}/out/*")
+set(problems "")
+if(NOT rc EQUAL 1)
+    string(APPEND problems " exit code ${rc}, not 1;")
+endif()
+if(NOT lines EQUAL 1)
+    string(APPEND problems " ${lines} lines on stderr, not one;")
+endif()
+string(FIND "${err}" "cg-source-root.txt" at)
+if(at EQUAL -1)
+    string(APPEND problems " the message does not name cg-source-root.txt;")
+endif()
+if(written)
+    string(APPEND problems " it wrote ${written};")
+endif()
+file(REMOVE_RECURSE "${WORK}")
+if(problems)
+    message(FATAL_ERROR "${name} away from its build:${problems} stderr was: ${err}")
+endif()
+message(STATUS "${name} away from its build: exit 1 and one line: ${err}")
