@@ -66,10 +66,18 @@ def build_targets(targets=None, build=BUILD, source=ROOT):
 
 
 def manifest():
+    """build/labs.json (common/cmake/CgLab.cmake, cg_write_lab_manifest): each lab's id, title,
+    student files, programs (target and binary per flavour) and mutants. The one place the
+    build's names come from; a build configured before it named them is configured again."""
     path = BUILD / "labs.json"
     if not path.exists():
         configure()
-    return json.loads(path.read_text())
+    data = json.loads(path.read_text())
+    if any("programs" not in l or "mutants" not in l for l in data["labs"]):
+        if run(["cmake", BUILD], stdout=subprocess.DEVNULL) != 0:
+            die("cmake could not reconfigure the build (see the messages above)")
+        data = json.loads(path.read_text())
+    return data
 
 
 def find_lab(name):
@@ -92,6 +100,14 @@ def cmd_setup(args):
     say("next: tools/labs gallery   (or: tools/labs run 03-durer)")
 
 
+def prog(lab, flavour):
+    """(target, path) of one of the lab's programs, as the build's manifest names them."""
+    try:
+        return grader.program(lab, flavour, BUILD)
+    except grader.GradeError as e:
+        die(str(e))
+
+
 def cmd_build(args):
     build_targets(args.targets or None)
 
@@ -101,9 +117,8 @@ def cmd_run(args):
     flavour = "solution" if args.solution else "student"
     if args.solution and not has_solutions():
         die("--solution needs the solutions/ folder (this is a student release)")
-    target = f"lab{lab['number']}{'_solution' if args.solution else ''}_run"
+    target, exe = prog(lab, "solution_run" if args.solution else "run")
     build_targets([target])
-    exe = BUILD / "bin" / (lab["id"] + ("-solution" if args.solution else ""))
     flags = list(args.flags)
     if "--out" not in flags and not any(f.startswith("--out=") for f in flags):
         out = ROOT / "out" / (lab["id"] + ("-solution" if args.solution else ""))
@@ -121,14 +136,14 @@ def cmd_run(args):
 def cmd_gallery(args):
     labs = manifest()["labs"]
     solution = has_solutions()
-    suffix = "_solution" if solution else ""
-    build_targets([f"lab{l['number']}{suffix}_run" for l in labs])
+    flavour = "solution_run" if solution else "run"
+    build_targets([prog(l, flavour)[0] for l in labs])
     out = BUILD / "gallery"
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
     cards, drawn, skipped = [], [], []
     for lab in labs:
-        exe = BUILD / "bin" / (lab["id"] + ("-solution" if solution else ""))
+        exe = prog(lab, flavour)[1]
         say(f"rendering {lab['id']} ({'solution' if solution else 'your code'})")
         r = subprocess.run([str(exe), "--quiet", "--out", str(out / lab["id"])],
                            capture_output=True, text=True)
@@ -508,7 +523,7 @@ def cmd_gradescope(args):
         'cd "$root/source"\n'
         "bash tools/labs setup\n"
         "# The framework and this lab's grading build; each submission then recompiles one file.\n"
-        f"bash tools/labs build cg cg-compare lab{lab['number']}_graded_tests\n")
+        f"bash tools/labs build cg cg-compare {prog(lab, 'graded_tests')[0]}\n")
     (staging / "run_autograder").write_text(
         "#!/usr/bin/env bash\n"
         "# Gradescope runs this per submission: take only the lab's student files from the\n"
@@ -538,11 +553,11 @@ def cmd_refs(args):
     lab = find_lab(args.lab)
     if not has_solutions():
         die("refs needs the solutions/ folder: references come only from the solutions")
-    build_targets([f"lab{lab['number']}_solution_tests"])
+    build_targets([prog(lab, "solution_tests")[0]])
     stage = BUILD / "refs-staging" / lab["id"]
     shutil.rmtree(stage, ignore_errors=True)
     stage.mkdir(parents=True)
-    stage_refs(BUILD / "bin" / f"lab{lab['number']}_solution_tests", stage)
+    stage_refs(prog(lab, "solution_tests")[1], stage)
     build_targets(["cg-compare"])
     rows = []
     for new in sorted(stage.glob("*.png")) + sorted(stage.glob("hidden/*.png")):
@@ -591,7 +606,7 @@ def cmd_refs(args):
             ref_home(lab["id"], Path(n)).unlink()
             for ext in (".exr", ".var.exr"):
                 ref_home(lab["id"], Path(n).with_suffix(ext)).unlink(missing_ok=True)
-        write_catalogues(lab["id"], BUILD / "bin" / f"lab{lab['number']}_solution_tests")
+        write_catalogues(lab["id"], prog(lab, "solution_tests")[1])
         say(f"accepted: {sum(r[5] for r in rows)} reference(s) written to tests/{lab['id']}/, "
             f"{len(orphans)} orphan(s) removed. Look at them before you commit.")
         # The handout shows the same pictures, and each classic mistake's picture beside them.
@@ -631,14 +646,14 @@ def cmd_calibrate(args):
         except MutantError as e:
             die(str(e))
         mutants.append((p.stem, mutant_target(lab, p.stem), head["Caught-by"]))
-    build_targets([f"lab{lab['number']}_solution_tests"] + [m[1] for m in mutants])
+    build_targets([prog(lab, "solution_tests")[0]] + [m[1] for m in mutants])
     for name in [m[0] for m in mutants]:
         if mutant_not_applying(lab["id"], name):
             die(mutant_not_applying(lab["id"], name))
     failures, caught = {}, {m[0]: 0 for m in mutants}
     for seed in range(1, args.seeds + 1):
         env = {"CG_CALIBRATION_SEED": str(seed)}
-        res, _, err = gtest_results(BUILD / "bin" / f"lab{lab['number']}_solution_tests", env)
+        res, _, err = gtest_results(prog(lab, "solution_tests")[1], env)
         if res is None:
             die(f"the solution's tests crashed at seed {seed}: {err}")
         for name, f in res.items():
@@ -807,22 +822,32 @@ def split_patch(text):
     return lines[:start], "".join(lines[start:])
 
 
-def mutant_header(patch):
-    """A mutant's header and diff: ({"Mutant": ..., "Caught-by": ..., "Expect": ...}, diff).
-    Caught-by (Suite.Test) and Expect (the words its failure must say) are required."""
-    rel = shown(patch)
-    try:
-        head_lines, diff = split_patch(patch.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as e:
-        raise MutantError(f"{rel}: cannot read it ({e})")
-    head = {}
+def patch_header(text):
+    """The 'Key: value' lines before a patch's diff (a mutant's or a hostile change's; blank
+    lines skipped): ({key: value}, diff, [(line number, a line that is not 'Key: value')])."""
+    head_lines, diff = split_patch(text)
+    head, bad = {}, []
     for i, line in enumerate(head_lines, 1):
         if not line.strip():
             continue
         key, sep, value = line.rstrip("\n").partition(": ")
         if not sep or not value.strip():
-            raise MutantError(f"{rel}:{i}: not a 'Key: value' header line: {line.strip()[:60]}")
-        head[key] = value.strip()
+            bad.append((i, line.strip()))
+        else:
+            head[key] = value.strip()
+    return head, diff, bad
+
+
+def mutant_header(patch):
+    """A mutant's header and diff: ({"Mutant": ..., "Caught-by": ..., "Expect": ...}, diff).
+    Caught-by (Suite.Test) and Expect (the words its failure must say) are required."""
+    rel = shown(patch)
+    try:
+        head, diff, bad = patch_header(patch.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as e:
+        raise MutantError(f"{rel}: cannot read it ({e})")
+    if bad:
+        raise MutantError(f"{rel}:{bad[0][0]}: not a 'Key: value' header line: {bad[0][1][:60]}")
     if not re.fullmatch(r"\w+\.\w+", head.get("Caught-by", "")):
         raise MutantError(f"{rel}: needs a 'Caught-by: Suite.Test' line before the diff")
     if not head.get("Expect"):
@@ -840,8 +865,17 @@ def diff_target(diff):
 
 
 def mutant_target(lab, stem):
-    """The CMake target of a mutant's tests (common/cmake/CgLab.cmake)."""
-    return f"lab{lab['number']}_mutant_{re.sub(r'[^A-Za-z0-9_]', '_', stem)}_tests"
+    """The CMake target of a mutant's tests, as the build's manifest names it; a patch the
+    build has not seen yet (new since cmake last ran) has none: then the build is configured
+    again, which registers it."""
+    if stem not in lab.get("mutants", {}):
+        if run(["cmake", BUILD], stdout=subprocess.DEVNULL) != 0:
+            die("cmake could not reconfigure the build (see the messages above)")
+        lab = find_lab(lab["id"])
+    if stem not in lab.get("mutants", {}):
+        die(f"{lab['id']}: the build's labs.json has no mutant '{stem}' "
+            f"(is tests/{lab['id']}/mutants/{stem}.patch there?)")
+    return lab["mutants"][stem]["target"]
 
 
 def mutant_not_applying(lab_id, stem, built=None):
@@ -869,11 +903,7 @@ def cmd_mutant(args):
     patch = ROOT / "tests" / lab["id"] / "mutants" / f"{args.name}.patch"
     head, old_diff = {}, ""
     if patch.exists():
-        head_lines, old_diff = split_patch(patch.read_text(encoding="utf-8"))
-        for line in head_lines:
-            key, sep, value = line.strip().partition(": ")
-            if sep:
-                head[key] = value
+        head, old_diff, _ = patch_header(patch.read_text(encoding="utf-8"))
     with tempfile.TemporaryDirectory() as tmp:
         if args.refresh:
             target = diff_target(old_diff)
@@ -987,92 +1017,99 @@ def write_meta(args, check, name, ok, detail, checks=1):
     sys.exit(0 if ok else 1)
 
 
+def meta_starter(args):
+    """Every graded test of the untouched starter fails with 'not implemented: FUNCTION
+    (file:line)'."""
+    res, rc, err = gtest_results(args.binary)
+    if res is None:
+        write_meta(args, "starter", args.lab, False, f"the starter's tests crashed: {err}")
+    bad = [n for n, f in res.items() if f is None or "not implemented: " not in f]
+    for n in bad:
+        why = "passes on the untouched starter" if res[n] is None else \
+            "fails, but not with 'not implemented': " + res[n].strip().splitlines()[-1][:200]
+        print(f"  {n}: {why}")
+    write_meta(args, "starter", args.lab, not bad and len(res) > 0,
+               f"{len(res) - len(bad)} of {len(res)} graded tests fail with "
+               "'not implemented: FUNCTION (file:line)'", checks=len(res))
+
+
+def meta_mutant(args):
+    """One mutant (tests/LAB/mutants/NAME.patch) fails the test its header names, saying its
+    words."""
+    if args.self_test:
+        meta_mutant_planted(args)
+    patch = Path(args.patch)
+    ok, detail = mutant_verdict(args.lab, patch, Path(args.built), args.binary)
+    write_meta(args, "mutants", f"{args.lab}/{patch.stem}", ok, detail)
+
+
+def meta_refs(args):
+    """The solution re-renders every committed reference (a converged one is present with its
+    variance), and the catalogues and mistakes.json are in step."""
+    stage = Path(args.stage)
+    shutil.rmtree(stage, ignore_errors=True)
+    stage.mkdir(parents=True)
+    stage_refs(args.binary, stage, quick=True)
+    made = sorted(p.relative_to(stage) for p in stage.glob("**/*.png"))
+    committed = sorted(p.relative_to(stage) for p in committed_refs(args.lab, stage))
+    problems = [f"{n}: made by a test but not committed" for n in made if n not in committed]
+    problems += [f"{n}: committed but no test makes it" for n in committed if n not in made]
+    converged = 0
+    for n in made:
+        if statistical(stage / n):
+            # A converged reference is not re-rendered here (minutes): the solution's own
+            # z-test against it is its drift check. Its mean and variance must be there.
+            converged += 1
+            for ext in (".exr", ".var.exr"):
+                if not ref_home(args.lab, n.with_suffix(ext)).exists():
+                    problems.append(f"{n.with_suffix(ext)}: missing beside {n}")
+        elif n in committed:
+            r = subprocess.run([args.compare, ref_home(args.lab, n), stage / n],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                problems.append(f"{n}: drifted from the solution: {r.stdout.strip()}")
+    problems += catalogue_problems(args.lab, args.binary) + mistake_problems(args.lab)
+    for p in problems:
+        print("  " + p)
+    write_meta(args, "references", args.lab, not problems and bool(made),
+               f"{len(made) - converged} reference(s) re-rendered from the solution"
+               + (f", {converged} converged one(s) present" if converged else "")
+               + f", {len(problems)} problem(s)", checks=len(made))
+
+
+def meta_rubric(args):
+    """The rubric is well formed and covers every graded test exactly once."""
+    try:
+        rubric = grader.load_rubric(args.lab)
+    except grader.RubricError as e:
+        write_meta(args, "rubric", args.lab, False, str(e))
+    tests = grader.list_tests(args.binary)
+    problems = grader.rubric_problems(rubric, tests)
+    for p in problems:
+        print("  " + p)
+    write_meta(args, "rubric", args.lab, not problems,
+               f"{len(tests)} tests in {len(rubric['tasks'])} rubric entries, "
+               f"{len(problems)} problem(s)", checks=len(tests))
+
+
+def meta_compare(args):
+    """The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable."""
+    ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
+    wrong = ROOT / "handouts" / "images" / "03-durer" / "mistakes" / "x-not-flipped-cube.png"
+    cases = [(ref, ref, 0), (ref, wrong, 1), (ref, Path("/nonexistent.png"), 2)]
+    got = []
+    for a, b, want in cases:
+        rc = subprocess.run([sys.executable, ROOT / "tools" / "labs.py", "compare", a, b,
+                             "--lab", "03-durer"], capture_output=True).returncode
+        got.append(rc)
+    write_meta(args, "compare", "exit-codes", got == [c[2] for c in cases],
+               f"exit codes {got} for same / different / unreadable (want 0, 1, 2)",
+               checks=len(cases))
+
+
 def cmd_meta(args):
-    if args.kind == "starter":
-        res, rc, err = gtest_results(args.binary)
-        if res is None:
-            write_meta(args, "starter", args.lab, False, f"the starter's tests crashed: {err}")
-        bad = [n for n, f in res.items() if f is None or "not implemented: " not in f]
-        for n in bad:
-            why = "passes on the untouched starter" if res[n] is None else \
-                "fails, but not with 'not implemented': " + res[n].strip().splitlines()[-1][:200]
-            print(f"  {n}: {why}")
-        write_meta(args, "starter", args.lab, not bad and len(res) > 0,
-                   f"{len(res) - len(bad)} of {len(res)} graded tests fail with "
-                   "'not implemented: FUNCTION (file:line)'", checks=len(res))
-    elif args.kind == "mutant":
-        if args.self_test:
-            meta_mutant_planted(args)
-        patch = Path(args.patch)
-        ok, detail = mutant_verdict(args.lab, patch, Path(args.built), args.binary)
-        write_meta(args, "mutants", f"{args.lab}/{patch.stem}", ok, detail)
-    elif args.kind == "refs":
-        stage = Path(args.stage)
-        shutil.rmtree(stage, ignore_errors=True)
-        stage.mkdir(parents=True)
-        stage_refs(args.binary, stage, quick=True)
-        made = sorted(p.relative_to(stage) for p in stage.glob("**/*.png"))
-        committed = sorted(p.relative_to(stage) for p in committed_refs(args.lab, stage))
-        problems = [f"{n}: made by a test but not committed" for n in made if n not in committed]
-        problems += [f"{n}: committed but no test makes it" for n in committed if n not in made]
-        converged = 0
-        for n in made:
-            if statistical(stage / n):
-                # A converged reference is not re-rendered here (minutes): the solution's own
-                # z-test against it is its drift check. Its mean and variance must be there.
-                converged += 1
-                for ext in (".exr", ".var.exr"):
-                    if not ref_home(args.lab, n.with_suffix(ext)).exists():
-                        problems.append(f"{n.with_suffix(ext)}: missing beside {n}")
-            elif n in committed:
-                r = subprocess.run([args.compare, ref_home(args.lab, n), stage / n],
-                                   capture_output=True, text=True)
-                if r.returncode != 0:
-                    problems.append(f"{n}: drifted from the solution: {r.stdout.strip()}")
-        problems += catalogue_problems(args.lab, args.binary) + mistake_problems(args.lab)
-        for p in problems:
-            print("  " + p)
-        write_meta(args, "references", args.lab, not problems and bool(made),
-                   f"{len(made) - converged} reference(s) re-rendered from the solution"
-                   + (f", {converged} converged one(s) present" if converged else "")
-                   + f", {len(problems)} problem(s)", checks=len(made))
-    elif args.kind == "rubric":
-        try:
-            rubric = grader.load_rubric(args.lab)
-        except grader.RubricError as e:
-            write_meta(args, "rubric", args.lab, False, str(e))
-        tests = grader.list_tests(args.binary)
-        problems = grader.rubric_problems(rubric, tests)
-        for p in problems:
-            print("  " + p)
-        write_meta(args, "rubric", args.lab, not problems,
-                   f"{len(tests)} tests in {len(rubric['tasks'])} rubric entries, "
-                   f"{len(problems)} problem(s)", checks=len(tests))
-    elif args.kind == "hostile":
-        meta_hostile(args)
-    elif args.kind == "release":
-        meta_release(args)
-    elif args.kind == "gradescope":
-        meta_gradescope(args)
-    elif args.kind == "citations":
-        meta_citations(args)
-    elif args.kind == "points":
-        meta_points(args)
-    elif args.kind == "tasks":
-        meta_tasks(args)
-    elif args.kind == "compare":
-        # The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable.
-        ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
-        wrong = ROOT / "handouts" / "images" / "03-durer" / "mistakes" / "x-not-flipped-cube.png"
-        cases = [(ref, ref, 0), (ref, wrong, 1), (ref, Path("/nonexistent.png"), 2)]
-        got = []
-        for a, b, want in cases:
-            rc = subprocess.run([sys.executable, ROOT / "tools" / "labs.py", "compare", a, b,
-                                 "--lab", "03-durer"], capture_output=True).returncode
-            got.append(rc)
-        write_meta(args, "compare", "exit-codes", got == [c[2] for c in cases],
-                   f"exit codes {got} for same / different / unreadable (want 0, 1, 2)",
-                   checks=len(cases))
+    """One meta-check (CTest runs them): META_KINDS, below, names the function of each kind."""
+    META_KINDS[args.kind](args)
 
 
 def mutant_verdict(lab_id, patch, built, binary):
@@ -1089,9 +1126,8 @@ def mutant_verdict(lab_id, patch, built, binary):
         return False, not_applying
     was = built / "built-from.patch"
     if not was.exists() or split_patch(was.read_text(encoding="utf-8"))[1] != diff:
-        lab = {"number": lab_id[:2]}
         return False, (f"{shown(patch)}: its diff changed after the mutant was built; rebuild "
-                       f"it: tools/labs build {mutant_target(lab, patch.stem)}")
+                       f"it: tools/labs build {mutant_target(find_lab(lab_id), patch.stem)}")
     caught_by, expect = head["Caught-by"], head["Expect"]
     # Only the test that names the mistake runs: the claim is that it fails, saying so.
     res, rc, err = gtest_results(binary, gtest_filter=caught_by)
@@ -1620,18 +1656,14 @@ def meta_tasks(args):
 
 
 def hostile_header(patch):
-    """A hostile patch's header: 'Key: value' lines before the first blank line (Hostile, Zero,
-    Reason; optionally Timeout, Memory, Settle, Secret, Cause and Mistake). See
-    tests/grader/hostile/README.md."""
-    head = {}
-    for line in patch.read_text(encoding="utf-8").splitlines():
-        if not line.strip():
-            break
-        key, _, value = line.partition(": ")
-        head[key] = value
+    """A hostile patch's header (patch_header: Hostile, Zero, Reason; optionally Timeout,
+    Memory, Settle, Secret, Cause and Mistake). See tests/grader/hostile/README.md."""
+    head, _, bad = patch_header(patch.read_text(encoding="utf-8"))
+    if bad:
+        die(f"{shown(patch)}:{bad[0][0]}: not a 'Key: value' header line: {bad[0][1][:60]}")
     for key in ("Hostile", "Zero", "Reason"):
         if key not in head:
-            die(f"{patch}: the header has no '{key}:' line")
+            die(f"{shown(patch)}: the header has no '{key}:' line")
     return head
 
 
@@ -1951,6 +1983,22 @@ def cmd_fuzz(args):
 
 # ------------------------------------------------------------------------------------ main
 
+# Each meta-check's kind and the function that runs it.
+META_KINDS = {
+    "starter": meta_starter,
+    "mutant": meta_mutant,
+    "refs": meta_refs,
+    "rubric": meta_rubric,
+    "hostile": meta_hostile,
+    "release": meta_release,
+    "gradescope": meta_gradescope,
+    "citations": meta_citations,
+    "points": meta_points,
+    "tasks": meta_tasks,
+    "compare": meta_compare,
+}
+
+
 def main():
     p = argparse.ArgumentParser(
         prog="tools/labs", description=__doc__,
@@ -2027,8 +2075,7 @@ def main():
     fz.add_argument("target", choices=["durer", "scene", "obj", "points"])
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
-    m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
-                                    "gradescope", "compare", "citations", "points", "tasks"])
+    m.add_argument("kind", choices=sorted(META_KINDS))
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")

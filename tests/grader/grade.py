@@ -45,6 +45,16 @@ class RubricError(Exception):
     pass
 
 
+def program(lab, flavour, build):
+    """(target, path) of one of the lab's programs ("graded_tests", "solution_run", ...), as the
+    build's manifest (labs.json, common/cmake/CgLab.cmake) names them: never rebuilt here."""
+    entry = lab.get("programs", {}).get(flavour)
+    if not entry:
+        raise GradeError(f"{lab['id']}: the build's labs.json names no '{flavour}' program "
+                         "(configure the build again: tools/labs build)")
+    return entry["target"], Path(build) / entry["binary"]
+
+
 def load_rubric(lab_id, root=ROOT):
     path = root / "tests" / lab_id / "rubric.json"
     try:
@@ -415,11 +425,10 @@ class SubmissionBuild:
     def __init__(self, lab, build, scratch, sandbox, root=ROOT):
         self.lab, self.build, self.scratch, self.sandbox, self.root = lab, Path(build), \
             Path(scratch), sandbox, Path(root)
-        self.nn = lab["number"]
         self.src = self.scratch / "src"
         self.out = self.scratch / "b"  # the build's relative layout, for what the submission makes
-        self.test_binary = self.out / "bin" / f"lab{self.nn}_graded_tests"
-        self.driver = self.out / "bin" / f"{lab['id']}-graded"
+        self.target, self.test_binary = program(lab, "graded_tests", self.out)
+        self.driver = program(lab, "graded_run", self.out)[1]
 
     def prepare_kit_build(self):
         """The grading flavour as the kit has it (the starter's files in grade-src/), up to date:
@@ -431,7 +440,7 @@ class SubmissionBuild:
             if not (dest / name).exists() or (dest / name).read_bytes() != starter.read_bytes():
                 shutil.copyfile(starter, dest / name)
         r = subprocess.run(["cmake", "--build", str(self.build), "--target",
-                            f"lab{self.nn}_graded_tests", "-j", str(os.cpu_count() or 2)],
+                            self.target, "-j", str(os.cpu_count() or 2)],
                            capture_output=True, text=True)
         if r.returncode != 0:
             raise GradeError("the kit's own grading build failed (not the submission's fault): "
@@ -442,8 +451,8 @@ class SubmissionBuild:
 
     def commands(self):
         """[(kind, argv)] for the submission: kind is 'compile' or 'plain'."""
-        r = subprocess.run(["ninja", "-C", str(self.build), "-t", "commands",
-                            f"lab{self.nn}_graded_tests"], capture_output=True, text=True)
+        r = subprocess.run(["ninja", "-C", str(self.build), "-t", "commands", self.target],
+                           capture_output=True, text=True)
         if r.returncode != 0:
             raise GradeError("ninja -t commands failed: " + r.stderr.strip()[:200])
         grade_src = self.build / "grade-src" / self.lab["id"]
@@ -1121,7 +1130,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=
         else:
             sb = SubmissionBuild(lab, build, scratch, sandbox, root)
             sb.prepare_kit_build()
-            tests = list_tests(build / "bin" / f"lab{lab['number']}_graded_tests", limits)
+            tests = list_tests(program(lab, "graded_tests", build)[1], limits)
             catalogue = load_catalogue(lab["id"], root)
             error = sb.make(files, label, limits)
         compare = build / "bin" / "cg-compare"
