@@ -77,12 +77,13 @@ std::vector<ClipVertex> clipToPlane(const std::vector<ClipVertex>& polygon,
     CG_TODO("Task 15.6: clip a polygon against one plane");
 }
 
-// Task 15.7: the rasterizer's loops, swapped (§15.6.1), over the bounding box only (§15.6.2),
-// with the depth test. Edge functions step by constants along a row, so the inner loop is three
-// integer additions and a depth comparison.
+// Task 15.7: the rasterizer's loops, swapped (§15.6.1), with the depth test: first over every
+// pixel of the image, then over the bounding box only (§15.6.2). Edge functions step by
+// constants along a row, so the bounding box's inner loop is three integer additions and a
+// depth comparison.
 void rasterizeTriangle(const std::array<ScreenVertex, 3>& triangle, int32_t id,
-                       FrameBuffers& buffers) {
-    CG_TODO("Task 15.7: bounding box, edge functions and the depth test");
+                       FrameBuffers& buffers, PixelLoop loop) {
+    CG_TODO("Task 15.7: edge functions and the depth test, over every pixel or the bounding box");
 }
 
 // Task 15.8: perspective-correct interpolation (§15.6.4). Screen-space barycentrics are exact

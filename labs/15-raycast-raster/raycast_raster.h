@@ -114,11 +114,16 @@ struct FrameBuffers {
     }
 };
 
-// Task 15.7: rasterize one screen triangle with id `id`: for every pixel centre inside its
-// bounding box (clamped to the image) that it covers by the top-left rule, keep it if it is
-// nearer than what the depth buffer holds. Either winding; zero area covers nothing.
+// Which pixel centres Task 15.7 tests: every one of the image (the loops of §15.6.1 as first
+// written), or only those inside the triangle's bounding box, clamped to the image (§15.6.2).
+// The two give the same buffers; the second costs what the triangle covers, not the image.
+enum class PixelLoop { EveryPixel, BoundingBox };
+
+// Task 15.7: rasterize one screen triangle with id `id`: for every pixel centre that `loop`
+// visits and the triangle covers by the top-left rule, keep it if it is nearer than what the
+// depth buffer holds. Either winding; zero area covers nothing.
 void rasterizeTriangle(const std::array<ScreenVertex, 3>& triangle, int32_t id,
-                       FrameBuffers& buffers);
+                       FrameBuffers& buffers, PixelLoop loop = PixelLoop::BoundingBox);
 
 // Task 15.8: the weights on the original scene triangle at screen point p inside the screen
 // triangle, interpolated perspective-correctly (§15.6.4).

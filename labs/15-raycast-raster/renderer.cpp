@@ -119,45 +119,9 @@ std::vector<ScreenTriangle> projectToScreen(const cg::Scene& scene, int width, i
 }
 
 void rasterizeAll(const std::vector<ScreenTriangle>& triangles, FrameBuffers& buffers,
-                  bool boundingBox) {
-    if (boundingBox) {
-        for (size_t i = 0; i < triangles.size(); ++i)
-            rasterizeTriangle(triangles[i].vertices, int32_t(i), buffers);
-        return;
-    }
-    // The loops of §15.6.1 before the bounding box: every pixel for every triangle.
-    for (size_t i = 0; i < triangles.size(); ++i) {
-        const auto& v = triangles[i].vertices;
-        FixedPoint p[3] = {toFixedPoint(v[0].position), toFixedPoint(v[1].position),
-                           toFixedPoint(v[2].position)};
-        double z[3] = {v[0].depth, v[1].depth, v[2].depth};
-        int64_t area = edgeFunction(p[0], p[1], p[2]);
-        if (area == 0)
-            continue;
-        if (area < 0) {
-            std::swap(p[1], p[2]);
-            std::swap(z[1], z[2]);
-            area = -area;
-        }
-        for (int y = 0; y < buffers.height; ++y)
-            for (int x = 0; x < buffers.width; ++x) {
-                const FixedPoint c{(int64_t(x) << kSubpixelBits) + (1 << (kSubpixelBits - 1)),
-                                   (int64_t(y) << kSubpixelBits) + (1 << (kSubpixelBits - 1))};
-                const int64_t e0 = edgeFunction(p[1], p[2], c), e1 = edgeFunction(p[2], p[0], c),
-                              e2 = edgeFunction(p[0], p[1], c);
-                if ((e0 > 0 || (e0 == 0 && isTopLeft(p[1], p[2]))) &&
-                    (e1 > 0 || (e1 == 0 && isTopLeft(p[2], p[0]))) &&
-                    (e2 > 0 || (e2 == 0 && isTopLeft(p[0], p[1])))) {
-                    const float depth =
-                        float((double(e0) * z[0] + double(e1) * z[1] + double(e2) * z[2]) / area);
-                    const size_t k = size_t(y) * size_t(buffers.width) + size_t(x);
-                    if (depth < buffers.depth[k]) {
-                        buffers.depth[k] = depth;
-                        buffers.triangle[k] = int32_t(i);
-                    }
-                }
-            }
-    }
+                  PixelLoop loop) {
+    for (size_t i = 0; i < triangles.size(); ++i)
+        rasterizeTriangle(triangles[i].vertices, int32_t(i), buffers, loop);
 }
 
 cg::Image renderRaster(const cg::Scene& scene, const RenderOptions& o) {

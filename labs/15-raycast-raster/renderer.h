@@ -53,8 +53,9 @@ std::vector<ScreenTriangle> projectToScreen(const cg::Scene& scene, int width, i
 cg::Image renderRaycast(const cg::Scene& scene, const RenderOptions& options);
 cg::Image renderRaster(const cg::Scene& scene, const RenderOptions& options);
 
-// The rasterizer's pass alone, with or without the bounding box (the study's comparison).
+// The rasterizer's pass alone: rasterizeTriangle for each triangle in turn, its id its index,
+// over every pixel or each one's bounding box (the study's comparison).
 void rasterizeAll(const std::vector<ScreenTriangle>& triangles, FrameBuffers& buffers,
-                  bool boundingBox = true);
+                  PixelLoop loop = PixelLoop::BoundingBox);
 
 } // namespace lab15

@@ -160,8 +160,14 @@ void loopsStudy(const cg::Scene& scene, const std::filesystem::path& out) {
         const int h = w * 3 / 4;
         const auto tris = projectToScreen(scene, w, h);
         FrameBuffers a(w, h), b(w, h);
-        const double tb = 1e3 * cg::medianSeconds(5, [&] { a.clear(); rasterizeAll(tris, a, true); });
-        const double tf = 1e3 * cg::medianSeconds(3, [&] { b.clear(); rasterizeAll(tris, b, false); });
+        const double tb = 1e3 * cg::medianSeconds(5, [&] {
+            a.clear();
+            rasterizeAll(tris, a, PixelLoop::BoundingBox);
+        });
+        const double tf = 1e3 * cg::medianSeconds(3, [&] {
+            b.clear();
+            rasterizeAll(tris, b, PixelLoop::EveryPixel);
+        });
         const bool same = a.triangle == b.triangle;
         csv.addRow({"bounding box", std::to_string(w), std::to_string(h), num(tb), same ? "yes" : "no"});
         csv.addRow({"full screen", std::to_string(w), std::to_string(h), num(tf), same ? "yes" : "no"});

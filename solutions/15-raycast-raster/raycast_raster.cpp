@@ -142,11 +142,12 @@ std::vector<ClipVertex> clipToPlane(const std::vector<ClipVertex>& polygon,
     return out;
 }
 
-// Task 15.7: the rasterizer's loops, swapped (§15.6.1), over the bounding box only (§15.6.2),
-// with the depth test. Edge functions step by constants along a row, so the inner loop is three
-// integer additions and a depth comparison.
+// Task 15.7: the rasterizer's loops, swapped (§15.6.1), with the depth test: first over every
+// pixel of the image, then over the bounding box only (§15.6.2). Edge functions step by
+// constants along a row, so the bounding box's inner loop is three integer additions and a
+// depth comparison.
 void rasterizeTriangle(const std::array<ScreenVertex, 3>& triangle, int32_t id,
-                       FrameBuffers& buffers) {
+                       FrameBuffers& buffers, PixelLoop loop) {
     FixedPoint v[3] = {toFixedPoint(triangle[0].position), toFixedPoint(triangle[1].position),
                        toFixedPoint(triangle[2].position)};
     double z[3] = {triangle[0].depth, triangle[1].depth, triangle[2].depth};
@@ -157,19 +158,41 @@ void rasterizeTriangle(const std::array<ScreenVertex, 3>& triangle, int32_t id,
         std::swap(z[1], z[2]);
         area = -area;
     }
-    const int64_t one = int64_t(1) << kSubpixelBits;
+    const int64_t one = int64_t(1) << kSubpixelBits, half = one / 2;
+    // Edge k runs from v[e[k][0]] to v[e[k][1]], opposite vertex k.
+    const int e[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+    if (loop == PixelLoop::EveryPixel) { // the rule as stated, at each centre (i + 1/2, j + 1/2)
+        for (int y = 0; y < buffers.height; ++y)
+            for (int x = 0; x < buffers.width; ++x) {
+                const FixedPoint c{int64_t(x) * one + half, int64_t(y) * one + half};
+                bool inside = true;
+                double zSum = 0.0; // the edge functions are the weights, times the area
+                for (int k = 0; k < 3; ++k) {
+                    const FixedPoint a = v[e[k][0]], b = v[e[k][1]];
+                    const int64_t w = edgeFunction(a, b, c);
+                    inside = inside && (w > 0 || (w == 0 && isTopLeft(a, b)));
+                    zSum += double(w) * z[k];
+                }
+                if (!inside) continue;
+                const size_t pixel = size_t(y) * size_t(buffers.width) + size_t(x);
+                const float depth = float(zSum / double(area));
+                if (depth < buffers.depth[pixel]) {
+                    buffers.depth[pixel] = depth;
+                    buffers.triangle[pixel] = id;
+                }
+            }
+        return;
+    }
     // Bounding box of pixel indices whose centres (i + 1/2) can lie inside, clamped to the image.
     auto lo = [&](int64_t a, int64_t b, int64_t c) { return std::min({a, b, c}); };
     auto hi = [&](int64_t a, int64_t b, int64_t c) { return std::max({a, b, c}); };
-    const int64_t half = one / 2;
     const int x0 = int(std::max<int64_t>(0, (lo(v[0].x, v[1].x, v[2].x) - half + one - 1) >> kSubpixelBits));
     const int y0 = int(std::max<int64_t>(0, (lo(v[0].y, v[1].y, v[2].y) - half + one - 1) >> kSubpixelBits));
     const int x1 = int(std::min<int64_t>(buffers.width - 1, (hi(v[0].x, v[1].x, v[2].x) - half) >> kSubpixelBits));
     const int y1 = int(std::min<int64_t>(buffers.height - 1, (hi(v[0].y, v[1].y, v[2].y) - half) >> kSubpixelBits));
     if (x0 > x1 || y0 > y1) return;
 
-    // Edge k is opposite vertex k; the fill rule's bias moves a non-top-left edge's zero inside.
-    const int e[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+    // The fill rule's bias moves the zero of an edge that is not top-left inside.
     int64_t rowStart[3], stepX[3], stepY[3];
     const FixedPoint start{int64_t(x0) * one + half, int64_t(y0) * one + half};
     for (int k = 0; k < 3; ++k) {

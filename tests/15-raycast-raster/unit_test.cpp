@@ -266,14 +266,23 @@ std::vector<int> expectedCoverage(std::array<ScreenVertex, 3> t, int w, int h) {
     return cover;
 }
 
+const char* loopName(PixelLoop loop) {
+    return loop == PixelLoop::EveryPixel ? "every pixel" : "the bounding box";
+}
+
+// Both loops of Task 15.7 against the rule.
 void expectCoverage(std::array<ScreenVertex, 3> t, int w, int h, const char* what) {
-    FrameBuffers fb(w, h);
-    rasterizeTriangle(t, 7, fb);
     const std::vector<int> want = expectedCoverage(t, w, h);
-    int wrong = 0;
-    for (size_t i = 0; i < want.size(); ++i) wrong += want[i] != (fb.triangle[i] == 7);
-    EXPECT_EQ(wrong, 0) << what << ": pixels covered differently from the rule (pixel centres "
-                                   "at i + 1/2, edge functions, top-left rule; Task 15.5)";
+    for (PixelLoop loop : {PixelLoop::EveryPixel, PixelLoop::BoundingBox}) {
+        FrameBuffers fb(w, h);
+        rasterizeTriangle(t, 7, fb, loop);
+        int wrong = 0;
+        for (size_t i = 0; i < want.size(); ++i)
+            wrong += want[i] != (fb.triangle[i] == 7);
+        EXPECT_EQ(wrong, 0) << what << ", over " << loopName(loop)
+                            << ": pixels covered differently from the rule (pixel centres at "
+                               "i + 1/2, edge functions, top-left rule; Task 15.5)";
+    }
 }
 
 TEST(Unit, Task7_CoversExactlyThePixelCentresInside) {
@@ -287,6 +296,55 @@ TEST(Unit, Task7_EitherWindingAndPartlyOffScreen) {
     expectCoverage({sv(5.2, 14.9), sv(13.7, 4.4), sv(1.3, 2.1)}, 16, 16, "the other winding");
     expectCoverage({sv(-20.5, -3.3), sv(30.1, 4.4), sv(5.2, 40.9)}, 16, 16,
                    "a triangle larger than the image");
+}
+
+// The same triangles through both loops: the bounding box only leaves out pixel centres that
+// the triangle cannot cover, so both give the same buffers. Overlapping, with depths varying
+// across each but in ranges apart (so that no rounding decides which is nearer), either
+// winding, partly off the image, one too thin to cover a centre and one of zero area.
+TEST(Unit, Task7_EveryPixelAndTheBoundingBoxGiveTheSameBuffers) {
+    const std::vector<std::array<ScreenVertex, 3>> mesh = {
+        {sv(1.3, 2.1, 0.3), sv(27.7, 4.4, 0.4), sv(5.2, 20.9, 0.45)},
+        {sv(30.5, 23.5, 0.5), sv(8.1, 3.3, 0.8), sv(3.9, 22.2, 0.65)},    // the other winding
+        {sv(-9.5, -6.0, 0.85), sv(40.2, 7.5, 0.9), sv(12.0, 35.0, 0.95)}, // beyond the image
+        {sv(20.0, 2.0, 0.1), sv(31.0, 2.0, 0.1), sv(20.0, 13.0, 0.1)},    // an edge on centres
+        {sv(6.1, 6.1, 0.0), sv(6.4, 6.2, 0.0), sv(6.2, 6.4, 0.0)},        // no centre inside
+        {sv(4.5, 4.5, 0.0), sv(9.5, 9.5, 0.0), sv(14.5, 14.5, 0.0)},      // zero area
+    };
+    const int w = 32, h = 24;
+    FrameBuffers every(w, h), box(w, h);
+    for (size_t i = 0; i < mesh.size(); ++i) {
+        rasterizeTriangle(mesh[i], int32_t(i), every, PixelLoop::EveryPixel);
+        rasterizeTriangle(mesh[i], int32_t(i), box, PixelLoop::BoundingBox);
+    }
+    int covered = 0, coverDiffers = 0, depthDiffers = 0, firstCover = -1, firstDepth = -1;
+    for (int k = 0; k < w * h; ++k) {
+        const size_t i = size_t(k);
+        covered += box.triangle[i] >= 0;
+        if (every.triangle[i] != box.triangle[i]) {
+            if (coverDiffers++ == 0) firstCover = k;
+        } else if (box.triangle[i] >= 0 && std::abs(every.depth[i] - box.depth[i]) > 1e-5f) {
+            if (depthDiffers++ == 0) firstDepth = k;
+        }
+    }
+    EXPECT_GT(covered, 0) << "nothing was drawn";
+    const auto at = [&](int k) {
+        return "(" + std::to_string(k % w) + ", " + std::to_string(k / w) + ")";
+    };
+    if (coverDiffers)
+        ADD_FAILURE() << "the two loops keep different triangles at " << coverDiffers << " of "
+                      << w * h << " pixels, the first at " << at(firstCover) << ": triangle "
+                      << every.triangle[size_t(firstCover)] << " over every pixel, "
+                      << box.triangle[size_t(firstCover)]
+                      << " over the bounding box (-1: none). Check the bounding box's corners "
+                         "and clamping, and the edge functions' steps (§15.6.2)";
+    if (depthDiffers)
+        ADD_FAILURE() << "the two loops cover alike but store different depths at "
+                      << depthDiffers << " pixels, the first at " << at(firstDepth) << ": "
+                      << every.depth[size_t(firstDepth)] << " over every pixel, "
+                      << box.depth[size_t(firstDepth)]
+                      << " over the bounding box. In each, a vertex's depth is weighted by the "
+                         "edge function of the edge opposite it, over the area (§15.6.4)";
 }
 
 TEST(Unit, Task7_NearerFragmentWins) {
