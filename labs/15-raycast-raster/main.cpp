@@ -10,13 +10,13 @@
 #include "study.h"
 
 #include <cg/cli.h>
+#include <cg/compare.h>
 #include <cg/error.h>
 #include <cg/image.h>
 #include <cg/parallel.h>
 #include <cg/task_survey.h>
 #include <cg/todo.h>
 #include <cg/viewer.h>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -24,24 +24,6 @@ namespace fs = std::filesystem;
 using namespace lab15;
 
 namespace {
-
-// |a - b| per channel, scaled by 8 so that a difference of 1/255 shows, and how many pixels
-// differ by more than 1/255 once encoded for display.
-cg::Image difference(const cg::Image& a, const cg::Image& b, long& differing) {
-    const cg::Image ea = cg::encodeSrgb(a), eb = cg::encodeSrgb(b);
-    cg::Image d(a.width, a.height, 3, 0.0f);
-    differing = 0;
-    for (size_t i = 0; i < d.data.size(); i += 3) {
-        bool differs = false;
-        for (size_t c = 0; c < 3; ++c) {
-            const float e = std::abs(ea.data[i + c] - eb.data[i + c]);
-            d.data[i + c] = std::min(1.0f, 8.0f * e);
-            differs |= e > 1.0f / 255.0f;
-        }
-        differing += differs;
-    }
-    return cg::decodeSrgb(d);
-}
 
 // Which tasks are written: the driver draws each picture whose tasks are all written (the ray
 // caster's comes first, after 15.1-15.4) and names the rest.
@@ -129,10 +111,11 @@ int main(int argc, char** argv) {
             std::printf("wrote %s\n", (out / name).c_str());
         }
         if (castable && rasterable) {
-            long differing = 0;
-            const cg::Image diff = difference(cast, raster, differing);
-            cg::saveImage(diff, (out / "difference.png").string());
+            // The difference as the grader draws it, and its count of pixels that differ by
+            // more than 1/255 in a channel once stored in a PNG.
+            cg::writeDiffImage(cast, raster, (out / "difference.png").string());
             std::printf("wrote %s\n", (out / "difference.png").c_str());
+            const long differing = cg::compareImages(cast, raster).failingPixels;
             std::printf("%zu triangles, %zu lights, %dx%d: the two pictures differ by more than "
                         "1/255 in %ld of %d pixels (%.3f%%)\n",
                         scene.triangles.size(), scene.lights.size(), o.width, o.height, differing,
