@@ -241,6 +241,13 @@ if(CG_HAVE_SOLUTIONS)
         set_tests_properties(meta.tasks.${lab} PROPERTIES LABELS "meta;${lab}" TIMEOUT 900)
     endforeach()
     cg_planted_meta_check(tasks)
+    # No given file (what the release and the Gradescope zip ship) holds a solution function's
+    # logic, its names changed or its lines reflowed: tokens compared, names aside
+    # (tools/labs.py, token_leak). The planted fixture (tools/fixtures/leaks/: lab 15's old
+    # renderer.cpp, with Task 15.7's loops in it) proves it bites, as the citations' does.
+    add_test(NAME meta.leaks
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta leaks)
+    cg_planted_meta_check(leaks)
     # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
     # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
     # not rebuilt, a context that no longer applies) must fail for that fault's own reason,
@@ -258,6 +265,7 @@ if(CG_HAVE_SOLUTIONS)
                          meta.citations.planted meta.citations.planted_fails
                          meta.mutants.planted meta.points meta.points.planted
                          meta.points.planted_fails meta.tasks.planted meta.tasks.planted_fails
+                         meta.leaks meta.leaks.planted meta.leaks.planted_fails
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

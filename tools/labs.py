@@ -451,17 +451,18 @@ def solution_lines():
 
 def solution_leaks(dest):
     """Files under dest holding a long answer-key line, or three answer-key lines in a row: a
-    function body from solutions/, not a generic line like 'return {};' that a driver may share."""
+    function body from solutions/, not a generic line like 'return {};' that a driver may share;
+    or, names and layout aside, a long run of a solution function's tokens (token_leak)."""
     singles, runs = solution_lines()
     leaks = []
-    for f in Path(dest).rglob("*"):
+    for f in sorted(Path(dest).rglob("*")):
         if not f.is_file() or f.suffix.lower() in (".png", ".exr", ".zip"):
             continue
         try:
-            lines = [meaningful(l) for l in f.read_text(encoding="utf-8").splitlines()]
+            text = f.read_text(encoding="utf-8")
         except UnicodeDecodeError:
             continue
-        lines = [l for l in lines if l]
+        lines = [l for l in map(meaningful, text.splitlines()) if l]
         hit = next((l for l in lines if l in singles), None)
         if hit:
             leaks.append(f"{f.relative_to(dest)} contains '{hit[:60]}' from {singles[hit]}")
@@ -471,7 +472,175 @@ def solution_leaks(dest):
         if run:
             leaks.append(f"{f.relative_to(dest)} contains three lines from {runs[run]}, "
                          f"starting '{run[0][:50]}'")
+            continue
+        leak = token_leak(given_code(f, text))
+        if leak:
+            line, length, sol, func = leak
+            leaks.append(f"{f.relative_to(dest)}:{line}: {length} tokens in a row of {func}() "
+                         f"in {sol}, names and layout aside")
     return leaks
+
+
+# A given file can hold a solution's logic with its names changed and its lines reflowed, which
+# no line of it shows. So the code is also compared as tokens: comments, preprocessor lines and
+# layout dropped, every name that is not a keyword one placeholder, a string another, numbers
+# and punctuation kept. A given file that shares LEAK_RUN tokens in a row with the body of a
+# function in solutions/ holds that function's logic. Runs that the lab's starter file has too
+# (code it gives inside a task body) are not the answer key, and shorter runs are what any two
+# pieces of code that set uniforms or loop over pixels share. When it was set, the 13 labs'
+# given files shared at most 44 tokens in a row with a solution body (meta.leaks says the
+# figure now), and lab 15's old renderer.cpp, Task 15.7's loops with other names
+# (tools/fixtures/leaks/), 94: the threshold is between, about 1.45 times each.
+LEAK_RUN = 64
+CODE_SUFFIXES = {".cpp", ".cc", ".c", ".h", ".hpp", ".vert", ".frag", ".glsl", ".geom", ".comp"}
+KEYWORDS = frozenset(
+    "alignas alignof auto bool break case catch char class const constexpr consteval constinit "
+    "const_cast continue decltype default delete do double dynamic_cast else enum explicit "
+    "extern false float for friend goto if inline int long mutable namespace new noexcept "
+    "nullptr operator private protected public reinterpret_cast return short signed sizeof "
+    "static static_assert static_cast struct switch template this throw true try typedef "
+    "typeid typename union unsigned using virtual void volatile while "
+    "in out inout uniform discard".split())  # the last line: GLSL's own
+TOKEN_RE = re.compile(r"""
+    (?P<skip>//[^\n]*|/\*.*?\*/|^[ \t]*\#(?:\\\n|[^\n])*|\s+)
+  | (?P<str>R"(?P<delim>[^(\s]*)\(.*?\)(?P=delim)"|"(?:\\.|[^"\\\n])*"|'(?:\\.|[^'\\\n])*')
+  | (?P<num>0[xX][0-9a-fA-F']+[uUlL]*|(?:\d[\d']*\.?[\d']*|\.\d+)(?:[eE][+-]?\d+)?[a-zA-Z]*)
+  | (?P<id>[A-Za-z_]\w*)
+  | (?P<op><<=|>>=|\.\.\.|::|->|\+\+|--|<<|>>|&&|\|\||[-+*/%&|^!<>=]=|\S)
+""", re.S | re.M | re.X)
+
+
+def code_tokens(text):
+    """(normalized token, raw text, line) for each token of C++ or GLSL source."""
+    out, line, pos = [], 1, 0
+    for m in TOKEN_RE.finditer(text):
+        line += text.count("\n", pos, m.start())
+        pos = m.start()
+        raw = m.group()
+        if m.group("skip") is not None:
+            continue
+        if m.group("str") is not None:
+            norm = "S"
+        elif m.group("num") is not None:
+            norm = raw.lower().replace("'", "")
+            if not norm.startswith("0x"):
+                norm = norm.rstrip("ful") or "0"
+        elif m.group("id") is not None:
+            norm = raw if raw in KEYWORDS else "I"
+        else:
+            norm = raw
+        out.append((norm, raw, line))
+    return out
+
+
+def given_code(path, text):
+    """The code of a given file: a source file whole, a Markdown file's fenced blocks."""
+    if path.suffix.lower() in CODE_SUFFIXES:
+        return code_tokens(text)
+    if path.suffix.lower() == ".md":
+        toks = []
+        for m in re.finditer(r"^```[^\n]*\n(.*?)^```", text, re.S | re.M):
+            first = text.count("\n", 0, m.start(1))
+            toks += [(n, r, l + first) for n, r, l in code_tokens(m.group(1))]
+        return toks
+    return []
+
+
+def function_bodies(toks):
+    """(name, tokens) of each function body at namespace scope: a '{' right after ')', or after
+    ') const' and the like. Lambdas and loops inside a body belong to it."""
+    bodies, i = [], 0
+    while i < len(toks):
+        j = i - 1
+        while j >= 0 and toks[j][1] in ("const", "noexcept", "override", "final", "mutable"):
+            j -= 1
+        if toks[i][1] != "{" or j < 0 or toks[j][1] != ")":
+            i += 1
+            continue
+        depth, k = 0, j  # the name: the token before the '(' that this ')' closes
+        while k >= 0:
+            depth += {")": 1, "(": -1}.get(toks[k][1], 0)
+            if depth == 0:
+                break
+            k -= 1
+        name = toks[k - 1][1] if k > 0 and toks[k - 1][0] == "I" else "a lambda"
+        depth, end = 0, i
+        while end < len(toks):
+            depth += {"{": 1, "}": -1}.get(toks[end][1], 0)
+            if depth == 0:
+                break
+            end += 1
+        bodies.append((name, [t[0] for t in toks[i + 1:end]]))
+        i = end + 1
+    return bodies
+
+
+def windows(seq, n):
+    """Hashes of every n tokens in a row (a rolling polynomial hash; tokens as small ints)."""
+    mod, base = (1 << 61) - 1, 1_000_003
+    ids = [_TOKEN_ID.setdefault(t, len(_TOKEN_ID) + 1) for t in seq]
+    if len(ids) < n:
+        return []
+    top, h, out = pow(base, n - 1, mod), 0, []
+    for k, t in enumerate(ids):
+        if k >= n:
+            h = (h - ids[k - n] * top) % mod
+        h = (h * base + t) % mod
+        if k >= n - 1:
+            out.append(h)
+    return out
+
+
+_TOKEN_ID = {}
+_ANSWER_KEYS = {}
+
+
+def answer_key(n):
+    """Every n tokens in a row of a solution function's body that its starter does not have,
+    each mapped to (solution file, function)."""
+    if n not in _ANSWER_KEYS:
+        key = {}
+        for sol in sorted((ROOT / "solutions").glob("*/*")):
+            if sol.suffix.lower() not in CODE_SUFFIXES:
+                continue
+            starter = ROOT / "labs" / sol.parent.name / sol.name
+            given = set(windows([t[0] for t in code_tokens(starter.read_text(encoding="utf-8"))],
+                                n)) if starter.exists() else set()
+            for name, body in function_bodies(code_tokens(sol.read_text(encoding="utf-8"))):
+                for h in windows(body, n):
+                    if h not in given:
+                        key.setdefault(h, (str(sol.relative_to(ROOT)), name))
+        _ANSWER_KEYS[n] = key
+    return _ANSWER_KEYS[n]
+
+
+def token_leak(toks, n=LEAK_RUN):
+    """The first run of n or more tokens of a given file's code (given_code) that is in a
+    solution's function body: (line, tokens in the run, solution file, function), or None."""
+    key = answer_key(n)
+    hashes = windows([t[0] for t in toks], n)
+    for i, h in enumerate(hashes):
+        if h in key:
+            end = i
+            while end + 1 < len(hashes) and hashes[end + 1] in key:
+                end += 1
+            return toks[i][2], end - i + n, *key[h]
+    return None
+
+
+def longest_shared_run(codes, below=4096):
+    """The most tokens in a row, under `below`, that any of the given files' code shares with a
+    solution's function body, and the first file that does: the detector's margin, found by
+    bisection on the run's length. `codes` maps a file's name to its given_code."""
+    lo, hi, where = 0, below - 1, None
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        hit = next((f for f, toks in codes.items() if token_leak(toks, mid)), None)
+        if hit:
+            lo, where = mid, hit
+        else:
+            hi = mid - 1
+    return lo, where
 
 
 def cmd_gradescope(args):
@@ -993,6 +1162,8 @@ def cmd_meta(args):
         write_meta(args, "starter", args.lab, not bad and len(res) > 0,
                    f"{len(res) - len(bad)} of {len(res)} graded tests fail with "
                    "'not implemented: FUNCTION (file:line)'", checks=len(res))
+    elif args.kind == "leaks":
+        meta_leaks(args)
     elif args.kind == "mutant":
         if args.self_test:
             meta_mutant_planted(args)
@@ -1824,6 +1995,61 @@ def meta_release(args):
                checks=checks)
 
 
+def given_files(root):
+    """The code a student or an autograder is given, by name under root: the kit's files except
+    the solutions, mutants, hostile submissions, fuzz targets and fixtures (hidden tests are
+    in: the Gradescope zip holds them); any other folder (a release, a fixture) whole."""
+    if root == ROOT:
+        names = [f for f in kit_files() if not (f.startswith(
+            ("solutions/", "tests/grader/hostile/", "tests/fuzz/", "tools/fixtures/"))
+            or re.match(r"tests/[^/]+/mutants/", f))]
+    else:
+        names = sorted(str(p.relative_to(root)) for p in root.rglob("*") if p.is_file())
+    codes = {}
+    for f in names:
+        try:
+            codes[f] = given_code(root / f, (root / f).read_text(encoding="utf-8"))
+        except UnicodeDecodeError:
+            continue
+    return {f: toks for f, toks in codes.items() if toks}
+
+
+def leak_problems(root):
+    """(one line per given file that holds a solution function's logic, files checked)."""
+    problems, codes = [], given_files(root)
+    for f, toks in codes.items():
+        leak = token_leak(toks)
+        if leak:
+            line, _, sol, func = leak
+            problems.append(f"{f}:{line}: holds the logic of {func}() in {sol}, names and "
+                            "layout aside")
+    return problems, len(codes)
+
+
+def meta_leaks(args):
+    """No given file holds a solution function's logic, even renamed and reformatted
+    (token_leak): the kit's given files (the release's and the autograder's), or with --root DIR
+    the files under DIR (only prints; exit 1 on a leak). --self-test runs it on the planted
+    fixture tools/fixtures/leaks/ (lab 15's renderer.cpp as it was, with Task 15.7's loops in
+    it) and passes when it reports exactly the lines of its expected.txt. The kit's check
+    also says how near the clean files come: the most tokens in a row any of them shares with
+    a solution body, against the threshold LEAK_RUN."""
+    if args.self_test:
+        planted_self_test(args, "leaks", leak_problems, "leaks")
+    root = Path(args.root).resolve() if args.root else ROOT
+    problems, count = leak_problems(root)
+    for p in problems:
+        print(p)
+    if args.root:
+        print(f"{count} files with code, {len(problems)} leak(s)")
+        sys.exit(1 if problems else 0)
+    run, where = longest_shared_run(given_files(root), below=LEAK_RUN)
+    write_meta(args, "leaks", "kit", not problems,
+               f"{count} given files with code, none holds {LEAK_RUN} tokens in a row of a "
+               f"solution function's body (names and layout aside); the most any shares is "
+               f"{run} ({where})" if not problems else f"{len(problems)} leak(s)", checks=count)
+
+
 def meta_gradescope(args):
     """The autograder zip, unpacked into a fake /autograder, builds with its setup.sh and
     grades a submission (the starter, then the solution) into a valid results.json."""
@@ -2021,7 +2247,8 @@ def main():
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
-                                    "gradescope", "compare", "citations", "points", "tasks"])
+                                    "gradescope", "compare", "citations", "points", "tasks",
+                                    "leaks"])
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")
@@ -2030,8 +2257,8 @@ def main():
     m.add_argument("--refs")
     m.add_argument("--stage")
     m.add_argument("--out")
-    m.add_argument("--root")  # citations, points, tasks: check the kit under this folder instead
-    m.add_argument("--self-test", action="store_true")  # citations, mutant: planted faults
+    m.add_argument("--root")  # citations, points, tasks, leaks: check this folder instead
+    m.add_argument("--self-test", action="store_true")  # citations, mutant, leaks: planted faults
     argv = sys.argv[1:]
     lab_flags = []
     if "--" in argv:  # everything after -- belongs to the lab's program
