@@ -223,6 +223,16 @@ if(CG_HAVE_SOLUTIONS)
     add_test(NAME meta.gradescope
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta gradescope
                      --lab 03-durer --out ${CMAKE_BINARY_DIR}/gradescope-check)
+    # A class graded at once: the gradebook, no submission's score moved by another's, the
+    # copies listed as alike, a rerun regrading none (tools/batch.py).
+    add_test(NAME meta.batch
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta batch
+                     --lab 03-durer --out ${CMAKE_BINARY_DIR}/batch-check)
+    # The GitHub Classroom template's grade.sh (what its workflow runs) on the starter and the
+    # solution.
+    add_test(NAME meta.classroom
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta classroom
+                     --lab 03-durer --out ${CMAKE_BINARY_DIR}/classroom-check)
     add_test(NAME meta.compare_exit_codes
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta compare)
     # Every book citation (§N.M, Eq. N.M, Figure N.M, ...) in handouts/, labs/, solutions/,
@@ -276,6 +286,7 @@ if(CG_HAVE_SOLUTIONS)
                          meta.mutants.planted meta.points meta.points.planted
                          meta.points.planted_fails meta.tasks.planted meta.tasks.planted_fails
                          meta.leaks meta.leaks.planted meta.leaks.planted_fails
+                         meta.batch meta.classroom
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the
@@ -285,6 +296,9 @@ if(CG_HAVE_SOLUTIONS)
     # most of it compiling): a time-out that a busy machine reaches is a false red.
     set_tests_properties(meta.release PROPERTIES TIMEOUT 1800)
     set_tests_properties(meta.gradescope PROPERTIES COST 900)
+    # Both grade lab 03 (about 45 s and 55 s here), the classroom check after a build of its
+    # own: started early, beside the short tests.
+    set_tests_properties(meta.batch meta.classroom PROPERTIES COST 800)
     # The parsers of untrusted input under libFuzzer (lab 03's model parser is the solution's).
     include(tests/fuzz/Fuzz.cmake)
 endif()

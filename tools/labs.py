@@ -233,6 +233,8 @@ def report_meta(meta_dir):
 
 def cmd_grade(args):
     lab = find_lab(args.lab)
+    if args.submissions:
+        return cmd_grade_batch(args, lab)
     if args.submission and not Path(args.submission).is_dir():
         die(f"--submission {args.submission}: no such folder")
     build_targets(["cg"])
@@ -254,6 +256,138 @@ def cmd_grade(args):
     for w in written:
         say(f"wrote {w}")
     sys.exit(0)
+
+
+def cmd_grade_batch(args, lab):
+    """A class: every sub-folder of --submissions is one submission (tools/batch.py)."""
+    import batch
+    folder = Path(args.submissions)
+    if not folder.is_dir():
+        die(f"--submissions {folder}: no such folder")
+    if args.submission or args.task:
+        die("--submissions grades every task of every sub-folder: leave out --submission "
+            "and --task")
+    out = Path(args.out or BUILD / "grade" / f"{lab['id']}-batch").resolve()
+    build_targets(["cg", "cg-compare"])
+    try:
+        jobs = int(args.jobs or JOBS)
+    except ValueError:
+        die(f"--jobs {args.jobs}: a whole number of submissions at a time")
+    say(f"grading every submission in {folder} for {lab['id']}, {jobs} at a time (each in its "
+        "own scratch build, each task in its own sandbox)")
+    try:
+        results, pairs, counts, elapsed, jobs, sandbox, book, page = batch.grade_batch(
+            lab, folder, BUILD, out, ROOT, (code_tokens, windows), jobs=jobs)
+    except (grader.GradeError, grader.RubricError) as e:
+        die(str(e))
+    if not sandbox.ok:
+        say(f"no sandbox ({sandbox.why}): graded one at a time")
+    n = len(results)
+    say(f"{n} submissions in {elapsed:.0f} s ({elapsed / max(n, 1):.1f} s each, {jobs} at a "
+        f"time); {counts['graded']} graded, {counts['unchanged']} unchanged since the last run")
+    for a, b, shared, frac in pairs[:10]:
+        say(f"  much alike: {a} and {b} ({shared} shared runs, {100 * frac:.0f}% of the smaller)")
+    say(f"wrote {book}")
+    say(f"wrote {page}")
+    sys.exit(0)
+
+
+def cmd_classroom(args):
+    """A GitHub Classroom template repository for one lab: the student release's files for it
+    (no solutions, hidden checks, mutants or instructor fixtures; other labs left out), a README
+    for the student, and a workflow that builds and grades on every push and reports the
+    points the way Classroom's autograding reads them."""
+    lab = find_lab(args.lab)
+    if not has_solutions():
+        die("classroom needs the instructor's kit (it writes a student repository from it)")
+    dest = Path(args.dir).resolve()
+    if dest.exists() and any(dest.iterdir()):
+        die(f"{dest} is not empty: give a new or empty folder")
+    others = [l["id"] for l in manifest()["labs"] if l["id"] != lab["id"]]
+
+    def keep(f):
+        if any(p.match(f) for p in INSTRUCTOR_ONLY) or f.startswith(".ci/"):
+            return False  # .ci/run is the kit's own CI (every lab's meta-checks), not the lab's
+        return not any(f.startswith((f"labs/{o}/", f"tests/{o}/", f"handouts/images/{o}/"))
+                       or f == f"handouts/{o}.md" for o in others)
+
+    say(f"writing the GitHub Classroom template for {lab['id']} to {dest}")
+    copy_kit(dest, keep)
+    (dest / "README.md").write_text(classroom_readme(lab), encoding="utf-8")
+    (dest / "tools" / RELEASE_README.name).unlink(missing_ok=True)
+    strip_hidden_rubrics(dest)
+    leaks = solution_leaks(dest)
+    if leaks:
+        die("solution code in the template: " + leaks[0])
+    wf = dest / ".github" / "workflows" / "classroom.yml"
+    wf.parent.mkdir(parents=True, exist_ok=True)
+    wf.write_text(CLASSROOM_WORKFLOW, encoding="utf-8")
+    script = dest / ".github" / "classroom" / "grade.sh"
+    script.parent.mkdir(parents=True, exist_ok=True)
+    script.write_text(CLASSROOM_GRADE.replace("@LAB@", lab["id"]), encoding="utf-8")
+    script.chmod(0o755)
+    say(f"done: {sum(1 for _ in dest.rglob('*') if _.is_file())} files. Push it to a repository, "
+        "mark it a template, and make it the assignment's starter code in GitHub Classroom; "
+        "each push then runs .github/classroom/grade.sh")
+
+
+# The workflow of a GitHub Classroom template (tools/labs classroom): Debian 12, the system the
+# kit is built and tested on, as a container; the grader's points go to Classroom's reporter as
+# the "grade" runner's result (base64 JSON, grade.py's classroom_results).
+CLASSROOM_WORKFLOW = """name: Autograding Tests
+on: [push, workflow_dispatch, repository_dispatch]
+permissions:
+  checks: write
+  actions: read
+  contents: read
+jobs:
+  run-autograding-tests:
+    name: Autograding Tests
+    runs-on: ubuntu-latest
+    if: github.actor != 'github-classroom[bot]'
+    container: debian:12
+    steps:
+      - uses: actions/checkout@v4
+      - name: Build and grade
+        id: grade
+        run: bash .github/classroom/grade.sh
+      - name: Report the points to GitHub Classroom
+        uses: classroom-resources/autograding-grading-reporter@v1
+        env:
+          GRADE_RESULTS: ${{ steps.grade.outputs.result }}
+        with:
+          runners: grade
+"""
+
+CLASSROOM_GRADE = """#!/usr/bin/env bash
+# GitHub Classroom's autograding (.github/workflows/classroom.yml runs this on every push; you
+# can run it yourself too): install what the kit needs, build, grade labs/@LAB@/ as
+# `tools/labs grade @LAB@` does, and hand the points to the reporter step as the "result"
+# output. Hidden checks are not in this repository: your instructor runs them.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+if [ "$(id -u)" -eq 0 ] && ! command -v sudo >/dev/null 2>&1; then
+  apt-get update -q && apt-get install -y -q python3 >/dev/null
+fi
+bash tools/labs setup
+out="${CG_CLASSROOM_OUT:-$(mktemp -d)}"
+python3 tools/labs.py grade @LAB@ --format classroom --out "$out"
+if [ -n "${GITHUB_OUTPUT:-}" ]; then
+  echo "result=$(base64 -w0 "$out/classroom.json")" >> "$GITHUB_OUTPUT"
+fi
+"""
+
+
+def classroom_readme(lab):
+    """The template repository's README: the release's, with how grading works here first."""
+    head = (f"# {lab['id']}: {lab['title']}\n\n"
+            f"Your lab is `labs/{lab['id']}/` and its handout `handouts/{lab['id']}.md`. Each "
+            "push runs the grader in GitHub Actions (`.github/classroom/grade.sh`): the "
+            "repository's Actions tab shows each task's points and why a check fails, and "
+            f"GitHub Classroom records the total. The same grader runs here: `tools/labs grade "
+            f"{lab['id']}`. Hidden checks (other inputs) are not in this repository; they are "
+            "run on your final commit.\n\n")
+    return head + release_readme()
 
 
 def cmd_compare(args):
@@ -1261,6 +1395,177 @@ def meta_rubric(args):
                f"{len(problems)} problem(s)", checks=len(tests))
 
 
+def batch_submissions(lab, dest, full):
+    """Folders of submissions for the batch check: the solution, the starter, two copies of the
+    solution with small edits (comments added and the layout changed, which the similarity list
+    must see through), a hostile one; with `full` also every mutant and every hostile change of
+    the lab. Returns {folder name: what its report must show}: "full", "zero", "less"
+    (below full), or ("hostile", header)."""
+    dest = Path(dest)
+    shutil.rmtree(dest, ignore_errors=True)
+    want = {}
+
+    def make(name, files, expect):
+        (dest / name).mkdir(parents=True)
+        for f, text in files.items():
+            (dest / name / f).write_text(text, encoding="utf-8")
+        want[name] = expect
+
+    sol = {f: (ROOT / "solutions" / lab["id"] / f).read_text(encoding="utf-8")
+           for f in lab["student"]}
+    make("solution", sol, "full")
+    make("starter", {f: (ROOT / "labs" / lab["id"] / f).read_text(encoding="utf-8")
+                     for f in lab["student"]}, "zero")
+    make("copy-commented", {f: "".join(l + ("  // my own\n" if l.rstrip().endswith(";") else "\n")
+                                       for l in s.splitlines()) for f, s in sol.items()}, "full")
+    make("copy-reflowed", {f: "\n".join(re.sub(r"^( +)", lambda m: "\t" * (len(m.group(1)) // 4),
+                                               l) for l in s.splitlines()) + "\n\n"
+                           for f, s in sol.items()}, "full")
+
+    def patched(patch):
+        with tempfile.TemporaryDirectory() as tmp:
+            for f, s in sol.items():
+                (Path(tmp) / f).write_text(s, encoding="utf-8")
+            target = diff_target(split_patch(patch.read_text(encoding="utf-8"))[1])
+            r = subprocess.run(["patch", "--quiet", "--force", str(Path(tmp) / target),
+                                str(patch)], capture_output=True, text=True)
+            if r.returncode != 0:
+                die(f"{shown(patch)} does not apply: {r.stdout.strip()}")
+            return {f: (Path(tmp) / f).read_text(encoding="utf-8") for f in sol}
+
+    hostile = sorted((ROOT / "tests" / "grader" / "hostile" / lab["id"]).glob("*.patch"))
+    if not full:
+        hostile = [h for h in hostile if h.stem == "overwrites-reference"]
+    for h in hostile:
+        make(f"hostile-{h.stem}", patched(h), ("hostile", hostile_header(h)))
+    for m in sorted((ROOT / "tests" / lab["id"] / "mutants").glob("*.patch")) if full else []:
+        make(f"mutant-{m.stem}", patched(m), "less")
+    return want
+
+
+def meta_batch(args):
+    """Grades a class at once (tools/labs grade LAB --submissions DIR) and holds the gradebook
+    to what each submission must score: no submission's score moved by another's (a hostile one
+    writing over a reference), the copies listed as alike, and a rerun regrading none."""
+    import batch
+    import csv
+    lab = find_lab(args.lab)
+    work = Path(args.out)
+    want = batch_submissions(lab, work / "submissions", args.full)
+    out = work / "graded"
+    shutil.rmtree(out, ignore_errors=True)
+    problems = []
+    runs = []
+    for attempt in ("first", "rerun"):
+        start = time.time()
+        r = subprocess.run([sys.executable, ROOT / "tools" / "labs.py", "grade", lab["id"],
+                            "--submissions", work / "submissions", "--out", out],
+                           capture_output=True, text=True)
+        runs.append((time.time() - start, r.stdout))
+        if r.returncode != 0:
+            write_meta(args, "batch", lab["id"], False, f"the {attempt} batch failed: "
+                       + (r.stdout + r.stderr)[-600:])
+    print(runs[0][1][-1500:])
+    if "0 graded, " + str(len(want)) + " unchanged" not in runs[1][1]:
+        problems.append("the rerun regraded unchanged submissions: " + runs[1][1][-300:])
+    with open(out / "gradebook.csv", encoding="utf-8") as f:
+        rows = {row["submission"]: row for row in csv.DictReader(f)}
+    if sorted(rows) != sorted(want):
+        problems.append(f"the gradebook's rows are {sorted(rows)}, not {sorted(want)}")
+    rubric = grader.load_rubric(lab["id"])
+    for name, expect in want.items():
+        if name not in rows:
+            continue
+        report = json.loads((out / name / "report.json").read_text(encoding="utf-8"))
+        score, top = report["score"], report["max_score"]
+        if float(rows[name]["score"]) != score:
+            problems.append(f"{name}: the gradebook says {rows[name]['score']}, its report {score}")
+        if expect == "full" and score != top:
+            problems.append(f"{name}: {score} of {top}, not full points")
+        elif expect == "zero" and score != 0:
+            problems.append(f"{name}: {score}, not 0")
+        elif expect == "less" and score >= top:
+            problems.append(f"{name}: full points for a mutant")
+        elif isinstance(expect, tuple):
+            head = expect[1]
+            zero = set() if head["Zero"] == "none" else set(head["Zero"].split())
+            for t in report["tasks"]:
+                if (t["id"] in zero) != (t["score"] == 0) or \
+                        (t["id"] not in zero and t["score"] != t["max"]):
+                    problems.append(f"{name}: Task {t['id']} got {t['score']:g} of {t['max']:g}")
+    pairs = batch.similar_pairs(lab, batch.submissions_in(work / "submissions"), ROOT,
+                                code_tokens, windows)
+    alike = {frozenset((a, b)) for a, b, _, _ in pairs}
+    for copy in ("copy-commented", "copy-reflowed"):
+        if frozenset((copy, "solution")) not in alike:
+            problems.append(f"the similarity list does not pair {copy} with the solution")
+    if any("starter" in pair for pair in alike):
+        problems.append("the similarity list pairs the starter with a submission")
+    if not (out / "index.html").is_file():
+        problems.append("no index.html")
+    for p in problems:
+        print("  " + p)
+    n = len(want)
+    write_meta(args, "batch", lab["id"], not problems,
+               f"{n} submissions graded in {runs[0][0]:.0f} s ({runs[0][0] / n:.1f} s each), "
+               f"rerun in {runs[1][0]:.1f} s regrading none; {len(pairs)} pair(s) alike"
+               if not problems else f"{len(problems)} problem(s): {problems[0]}",
+               checks=n + 3)
+
+
+def meta_classroom(args):
+    """The GitHub Classroom template builds and grades with the script its workflow runs
+    (.github/classroom/grade.sh): the starter scores 0, the solution every visible point, and
+    the reporter's input (the base64 JSON in GITHUB_OUTPUT) is well formed."""
+    import base64
+    lab = find_lab(args.lab)
+    work = Path(args.out)
+    shutil.rmtree(work, ignore_errors=True)
+    repo = work / "repo"
+    r = subprocess.run([sys.executable, ROOT / "tools" / "labs.py", "classroom", lab["id"], repo],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        write_meta(args, "classroom", lab["id"], False, "tools/labs classroom failed: " +
+                   (r.stdout + r.stderr)[-600:])
+    problems, scores = [], []
+    if list(repo.glob("tests/*/hidden")) or list(repo.glob("tests/*/mutants")) or \
+            (repo / "solutions").exists():
+        problems.append("instructor-only folders in the template")
+    if sorted(p.name for p in repo.glob("labs/*")) != [lab["id"]]:
+        problems.append(f"other labs in the template: {sorted(p.name for p in repo.glob('labs/*'))}")
+    for who in ("starter", "solution"):
+        if who == "solution":
+            for f in lab["student"]:
+                shutil.copyfile(ROOT / "solutions" / lab["id"] / f, repo / "labs" / lab["id"] / f)
+        gh = work / f"github-output-{who}"
+        gh.write_text("")
+        env = dict(os.environ, GITHUB_OUTPUT=str(gh), CG_CLASSROOM_OUT=str(work / f"out-{who}"))
+        r = subprocess.run(["bash", repo / ".github" / "classroom" / "grade.sh"], env=env,
+                           capture_output=True, text=True, cwd=repo)
+        line = next((l for l in gh.read_text().splitlines() if l.startswith("result=")), None)
+        if r.returncode != 0 or not line:
+            write_meta(args, "classroom", lab["id"], False, f"grade.sh ({who}) failed or left no "
+                       "result: " + (r.stdout + r.stderr)[-600:])
+        res = json.loads(base64.b64decode(line[len("result="):]))
+        if not (isinstance(res.get("max_score"), (int, float)) and isinstance(res.get("tests"), list)
+                and res.get("status") in ("pass", "fail") and all(
+                    {"name", "status", "score", "message"} <= set(t) for t in res["tests"])):
+            problems.append(f"{who}: the result is not what the reporter reads: {str(res)[:200]}")
+            continue
+        total = sum(t["score"] for t in res["tests"])
+        scores.append(total)
+        want = 0 if who == "starter" else res["max_score"]
+        if total != want or (who == "solution") != (res["status"] == "pass"):
+            problems.append(f"{who}: {total:g} of {res['max_score']:g} ({res['status']}), "
+                            f"not {want:g}")
+    for p in problems:
+        print("  " + p)
+    write_meta(args, "classroom", lab["id"], not problems,
+               f"the template's grade.sh scores the starter {scores[0]:g} and the solution "
+               f"{scores[1]:g} of {res['max_score']:g}" if not problems else
+               f"{len(problems)} problem(s): {problems[0]}", checks=4)
+
+
 def meta_compare(args):
     """The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable."""
     ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
@@ -2219,6 +2524,8 @@ META_KINDS = {
     "citations": meta_citations,
     "points": meta_points,
     "tasks": meta_tasks,
+    "batch": meta_batch,
+    "classroom": meta_classroom,
     "leaks": meta_leaks,
     "compare": meta_compare,
 }
@@ -2245,7 +2552,12 @@ def main():
     g.add_argument("lab")
     g.add_argument("--submission", metavar="DIR", help="a folder with the student files "
                    "(default: labs/LAB); only the lab's student files are taken from it")
-    g.add_argument("--format", choices=["text", "html", "gradescope"], default="text",
+    g.add_argument("--submissions", metavar="DIR", help="instructors: grade every "
+                   "sub-folder of DIR (one submission each) into a gradebook")
+    g.add_argument("--jobs", metavar="N", help="with --submissions: how many at a time "
+                   "(default: one per core)")
+    g.add_argument("--format", choices=["text", "html", "gradescope", "classroom"],
+                   default="text",
                    help="besides report.txt and report.html (always written): gradescope "
                    "writes results.json too")
     g.add_argument("--task", metavar="NN.k", help="grade only this task's rubric entries "
@@ -2260,6 +2572,9 @@ def main():
     rl = sub.add_parser("release", help="write the student release (no solutions, hidden "
                         "variants or mutants) into DIR")
     rl.add_argument("dir")
+    cl = sub.add_parser("classroom", help="write a lab's GitHub Classroom template repository")
+    cl.add_argument("lab")
+    cl.add_argument("dir")
     gs = sub.add_parser("gradescope", help="write a lab's Gradescope autograder zip")
     gs.add_argument("lab")
     gs.add_argument("--out", metavar="DIR", help="default build/gradescope/LAB")
@@ -2310,6 +2625,7 @@ def main():
     m.add_argument("--stage")
     m.add_argument("--out")
     m.add_argument("--root")  # citations, points, tasks, leaks: check this folder instead
+    m.add_argument("--full", action="store_true")  # batch: every mutant and hostile change too
     m.add_argument("--self-test", action="store_true")  # citations, mutant, leaks: planted faults
     argv = sys.argv[1:]
     lab_flags = []
@@ -2324,6 +2640,7 @@ def main():
     {"setup": cmd_setup, "build": cmd_build, "run": cmd_run, "gallery": cmd_gallery,
      "test": cmd_test, "refs": cmd_refs, "calibrate": cmd_calibrate, "meta": cmd_meta, "grade": cmd_grade,
      "compare": cmd_compare, "release": cmd_release, "gradescope": cmd_gradescope,
+     "classroom": cmd_classroom,
      "mutant": cmd_mutant,
      "fuzz": cmd_fuzz}[
         args.command](args)

@@ -1086,11 +1086,14 @@ def find_student_files(folder, names, most=20000):
     return files, missing, None
 
 
-def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=None):
+def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=None,
+          kit_ready=False, cap_share=1):
     """Grades `lab` (a manifest entry) from `submission` (a folder) or labs/<id>/. Returns
     the report as a dict; writes artifacts under `out`. Never raises for a submission's fault:
     every failure is a one-line reason in the report. With `task` ("03.2"), only the rubric's
-    entries of that id (visible and hidden) are graded, and the report says so."""
+    entries of that id (visible and hidden) are graded, and the report says so. A batch
+    (tools/batch.py) builds the kit's side once (`kit_ready`) and shares the machine's memory
+    among the `cap_share` submissions it grades at a time."""
     rubric = load_rubric(lab["id"], root)
     entries = len(rubric["tasks"])
     if task:
@@ -1102,6 +1105,7 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=
         rubric = dict(rubric, tasks=chosen)
     limits = rubric["limits"]
     cap = memory_cap_mb()
+    cap = cap // max(1, cap_share) if cap else cap
     if cap and int(limits["memory_mb"]) > cap:  # 0 is no limit (a sanitizer's build)
         limits = dict(limits, memory_mb=cap)
     build = Path(build)
@@ -1129,7 +1133,8 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=
                      "the folders in it)")
         else:
             sb = SubmissionBuild(lab, build, scratch, sandbox, root)
-            sb.prepare_kit_build()
+            if not kit_ready:
+                sb.prepare_kit_build()
             tests = list_tests(program(lab, "graded_tests", build)[1], limits)
             catalogue = load_catalogue(lab["id"], root)
             error = sb.make(files, label, limits)
@@ -1372,6 +1377,23 @@ def gradescope_results(report, most_pictures=3):
             "stdout_visibility": "hidden"}
 
 
+def classroom_results(report):
+    """What GitHub Classroom's autograding reporter reads from a runner (its "result" output,
+    base64-encoded): one test per rubric entry with its points, and a message saying why."""
+    tests = []
+    for t in report["tasks"]:
+        failed = [c for c in t["checks"] if not c["passed"]]
+        why = [t["status"]] if t["status"] else []
+        why += [f"{c['test']}: {unpathed(c['reason'])}" for c in failed
+                if c["reason"] != t["status"]][:3]
+        tests.append({"name": f"Task {t['id']}: {t['title']}",
+                      "status": "pass" if t["score"] >= t["max"] else "fail",
+                      "score": t["score"], "message": "\n".join(why), "line_no": 0,
+                      "execution_time": ""})
+    return {"version": 1, "status": "pass" if report["score"] >= report["max_score"] else "fail",
+            "max_score": report["max_score"], "tests": tests}
+
+
 def write_reports(report, out, formats):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -1383,6 +1405,10 @@ def write_reports(report, out, formats):
     if "html" in formats:
         (out / "report.html").write_text(html_report(report), encoding="utf-8")
         written.append(out / "report.html")
+    if "classroom" in formats:
+        (out / "classroom.json").write_text(json.dumps(classroom_results(report)),
+                                            encoding="utf-8")
+        written.append(out / "classroom.json")
     if "gradescope" in formats:
         (out / "results.json").write_text(json.dumps(gradescope_results(report), indent=1),
                                           encoding="utf-8")
