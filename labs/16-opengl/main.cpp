@@ -124,8 +124,8 @@ int main(int argc, char** argv) {
                 if (!canPick) picked = "picking needs Task 16.5 (not written yet)";
                 auto renderer = std::make_shared<LampRenderer>();
                 cg::gl::LiveLab lab;
-                lab.draw = [&, renderer](const cg::gl::RenderTarget& target,
-                                         const cg::gl::LiveInput& input) {
+                lab.draw = [&, renderer, canPick](const cg::gl::RenderTarget& target,
+                                                  const cg::gl::LiveInput& input) {
                     renderer->draw(target, shown);
                     // --pick in the window is a click on the first frame.
                     std::optional<glm::ivec2> click = input.click;
