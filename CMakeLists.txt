@@ -251,6 +251,13 @@ if(CG_HAVE_SOLUTIONS)
         set_tests_properties(meta.tasks.${lab} PROPERTIES LABELS "meta;${lab}" TIMEOUT 900)
     endforeach()
     cg_planted_meta_check(tasks)
+    # Every picture of a lab's handout folder is a reference's copy (the same bytes) or has a
+    # recipe in its pictures.txt, whose lines all parse and name a picture that is there
+    # (tools/labs.py, pictures_problems; tools/labs pictures remakes them); the planted fixture
+    # (tools/fixtures/pictures/) proves it bites, as the citations' does.
+    add_test(NAME meta.pictures
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta pictures)
+    cg_planted_meta_check(pictures)
     # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
     # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
     # not rebuilt, a context that no longer applies) must fail for that fault's own reason,
@@ -268,6 +275,7 @@ if(CG_HAVE_SOLUTIONS)
                          meta.citations.planted meta.citations.planted_fails
                          meta.mutants.planted meta.points meta.points.planted
                          meta.points.planted_fails meta.tasks.planted meta.tasks.planted_fails
+                         meta.pictures meta.pictures.planted meta.pictures.planted_fails
                          PROPERTIES LABELS "meta" TIMEOUT 900)
     # The release's own test run starts window tests under xvfb-run -a: one xvfb at a time.
     # The two longest tests (80 s and 40 s) start first (COST), so that they run beside the

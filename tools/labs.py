@@ -3,8 +3,9 @@
 
 Students: `run LAB` builds and runs your lab; `test` runs every test of every lab you have.
 Instructors: `test` is the full check (solutions, starters, mutants, references, release);
-`refs LAB` regenerates a lab's reference images for review; `mutant LAB NAME --from COPY`
-writes a mutant from an edited copy of a solution file; `gallery` shows every solution.
+`refs LAB` regenerates a lab's reference images for review, `pictures [LAB]` its handout's other
+pictures; `mutant LAB NAME --from COPY` writes a mutant from an edited copy of a solution file;
+`gallery` shows every solution.
 """
 import argparse
 import html
@@ -77,7 +78,8 @@ def find_lab(name):
     for lab in labs:
         if name in (lab["id"], lab["number"], lab["id"].split("-", 1)[1]):
             return lab
-    die(f"no lab '{name}'; the labs are: " + ", ".join(l["id"] for l in labs))
+    die(f"no lab '{name}'; the labs are: "
+        + ", ".join(sorted(l["id"] for l in labs)))
 
 
 def has_solutions():
@@ -611,6 +613,308 @@ def cmd_refs(args):
         say("nothing changed in tests/; look at the review page, then rerun with --accept")
 
 
+# ------------------------------------------------------------------------------------ pictures
+# The handout's pictures that are not references (renders at other sizes, window screenshots,
+# study plots and tables) are remade from the solution by recipes, one file per lab:
+# handouts/images/LAB/pictures.txt (common/README.md, "Handout pictures").
+
+PICTURES_FILE = "pictures.txt"
+PICTURE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\.(png|csv)")
+PICTURE_FORMS = ("'PICTURE: ARGS => FILE', 'PICTURE: window ARGS', "
+                 "'PICTURE: not reproducible: WHY' or 'gallery: ARGS'")
+# The command chooses these itself: a recipe that set them would write elsewhere or chatter.
+PICTURE_OWN_FLAGS = ("--out", "--quiet", "--window", "--help")
+
+
+class Recipe:
+    """One line of a pictures.txt: how handout picture `name` is made. kind 'run': the
+    solution's driver with `args` into a scratch folder, whose file `take` it is; 'window': the
+    driver's --window with `args` under xvfb-run, the window's last frame; 'none': it cannot be
+    remade, for the reason `why`."""
+
+    def __init__(self, name, kind, args=(), take=None, why=None, line=0):
+        self.name, self.kind, self.args, self.take, self.why, self.line = \
+            name, kind, list(args), take, why, line
+
+    def text(self):
+        """The recipe as its line says it, less the picture's name."""
+        if self.kind == "none":
+            return f"not reproducible: {self.why}"
+        args = shlex.join(self.args)
+        return (f"window {args}".rstrip() if self.kind == "window" else
+                f"{args} => {self.take}".lstrip())
+
+
+def picture_recipes(root, lab_id):
+    """Reads handouts/images/LAB/pictures.txt under root: (recipes, gallery arguments or None,
+    problems), each problem one line naming the file and line. No file: no recipes."""
+    path = root / "handouts" / "images" / lab_id / PICTURES_FILE
+    shown_path = path.relative_to(root)
+    recipes, gallery, problems, seen = [], None, [], {}
+    if not path.is_file():
+        return recipes, gallery, problems
+    refs = root / "tests" / lab_id / "ref"
+    for i, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        where = f"{shown_path}:{i}"
+        name, colon, rest = line.partition(":")
+        name, rest = name.strip(), rest.strip()
+        if not colon:
+            problems.append(f"{where}: not {PICTURE_FORMS}")
+            continue
+        if name in seen:
+            what = "gallery line" if name == "gallery" else f"recipe for {name}"
+            problems.append(f"{where}: a second {what} (the first is line {seen[name]})")
+            continue
+        if name != "gallery" and not PICTURE_NAME.fullmatch(name):
+            problems.append(f"{where}: '{name}' is not the name of a picture in this folder "
+                            "(a .png or .csv, no folder)")
+            continue
+        if name != "gallery" and (refs / name).is_file():
+            problems.append(f"{where}: {name} is the copy of tests/{lab_id}/ref/{name}, "
+                            f"which tools/labs refs {lab_id} makes: no recipe here")
+            continue
+        if rest.startswith("not reproducible"):
+            why = rest[len("not reproducible"):].lstrip(":").strip()
+            if name == "gallery" or not why:
+                problems.append(f"{where}: not {PICTURE_FORMS}" if name == "gallery" else
+                                f"{where}: not reproducible, but no reason after the colon")
+            else:
+                recipes.append(Recipe(name, "none", why=why, line=i))
+                seen[name] = i
+            continue
+        args_text, arrow, take = rest.partition("=>")
+        try:
+            args = shlex.split(args_text)
+        except ValueError as e:
+            problems.append(f"{where}: the arguments do not parse ({e})")
+            continue
+        kind = "run"
+        if args[:1] == ["window"]:
+            kind, args = "window", args[1:]
+        own = next((a for a in args if a.split("=")[0] in PICTURE_OWN_FLAGS), None)
+        take = take.strip()
+        if own:
+            problems.append(f"{where}: {own} is the command's to choose, not the recipe's"
+                            + (" (write 'PICTURE: window ARGS')" if own == "--window" else ""))
+        elif name == "gallery":
+            if arrow or kind == "window":
+                problems.append(f"{where}: 'gallery: ARGS' takes the driver's arguments only "
+                                "(its picture is the lab's PICTURE in CMakeLists.txt)")
+            else:
+                gallery, seen[name] = args, i
+        elif kind == "window" and arrow:
+            problems.append(f"{where}: a window's picture is its last frame: no '=> FILE'")
+        elif kind == "run" and not arrow:
+            problems.append(f"{where}: no '=> FILE' saying which of the driver's files it is")
+        elif kind == "run" and not PICTURE_NAME.fullmatch(take):
+            problems.append(f"{where}: '{take}' is not a file the driver writes (a .png or .csv "
+                            "in its --out folder)")
+        elif kind == "run" and Path(take).suffix != Path(name).suffix:
+            problems.append(f"{where}: {name} cannot be the driver's {take}")
+        elif kind == "window" and not name.endswith(".png"):
+            problems.append(f"{where}: a window's last frame is a .png, not {name}")
+        else:
+            recipes.append(Recipe(name, kind, args, take if kind == "run" else None, line=i))
+            seen[name] = i
+    return recipes, gallery, problems
+
+
+def lab_recipes(root, lab_id):
+    """picture_recipes, or the command stops at the first problem (one line, exit 1)."""
+    recipes, gallery, problems = picture_recipes(root, lab_id)
+    if problems:
+        die(problems[0])
+    return recipes, gallery
+
+
+def reference_copies(root, lab_id):
+    """The handout's pictures that are copies of references (tools/labs refs --accept)."""
+    pics = root / "handouts" / "images" / lab_id
+    return sorted(p.name for p in pics.glob("*.png")
+                  if (root / "tests" / lab_id / "ref" / p.name).is_file())
+
+
+def make_pictures(lab, recipes, stage):
+    """Runs each recipe's driver once per distinct argument list (a study run gives all its
+    plots) into stage/runs/; returns {picture: (made file or None, why not)}."""
+    exe = BUILD / "bin" / f"{lab['id']}-solution"
+    runs, made = {}, {}
+    xvfb = shutil.which("xvfb-run")
+    for r in recipes:
+        if r.kind == "none":
+            made[r.name] = (None, f"not reproducible: {r.why}")
+            continue
+        key = (r.kind, tuple(r.args))
+        if key not in runs:
+            work = stage / "runs" / str(len(runs) + 1)
+            work.mkdir(parents=True)
+            cmd = [str(exe), "--quiet", "--out", str(work / "out")] + r.args
+            env = dict(os.environ)
+            if r.kind == "window":
+                if not xvfb:
+                    runs[key] = (work, "xvfb-run is missing (install xvfb and xauth, or run "
+                                 "tools/labs setup)")
+                    continue
+                # As the window tests do (common/cmake/WindowSmoke.cmake), with the overlay
+                # shown: the handout's screenshot has it.
+                cmd = [xvfb, "-a", "-s", "-screen 0 1280x1024x24"] + cmd + ["--window"]
+                env.update(CG_VIEWER_CLOSE_AFTER_FRAMES="3",
+                           CG_VIEWER_SCREENSHOT=str(work / "window.png"))
+            say(f"  $ {'xvfb-run ' if r.kind == 'window' else ''}bin/{exe.name} "
+                f"{shlex.join(r.args)}".rstrip())
+            start = time.time()
+            p = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+            took = time.time() - start
+            why = None
+            if p.returncode != 0:
+                last = (p.stderr.strip().splitlines() or ["no message"])[-1]
+                why = f"the driver exited {p.returncode} after {took:.1f} s: {last}"
+            (work / "took.txt").write_text(f"{took:.1f}\n")
+            runs[key] = (work, why)
+        work, why = runs[key]
+        if why:
+            made[r.name] = (None, f"not reproducible: {why}")
+            continue
+        src = work / "window.png" if r.kind == "window" else work / "out" / r.take
+        if not src.is_file():
+            made[r.name] = (None, "not reproducible: the driver wrote no "
+                            + ("screenshot" if r.kind == "window" else r.take))
+            continue
+        shutil.copyfile(src, stage / r.name)
+        made[r.name] = (stage / r.name, None)
+    return made
+
+
+def picture_verdict(old, new, diff):
+    """(identical?, words): the regenerated picture against the committed one, pixel by pixel
+    (cg-compare with no tolerance) or line by line for a table."""
+    if not old.exists():
+        return False, "new: no committed picture"
+    if old.suffix == ".csv":
+        a = old.read_text(encoding="utf-8").splitlines()
+        b = new.read_text(encoding="utf-8").splitlines()
+        if a == b:
+            return True, "identical"
+        n = sum(x != y for x, y in zip(a, b)) + abs(len(a) - len(b))
+        return False, f"differs in {n} of {max(len(a), len(b))} lines"
+    r = subprocess.run([BUILD / "bin" / "cg-compare", "--fail", "0", "--fraction", "0",
+                        "--cap", "0", old, new, "--diff", diff], capture_output=True, text=True)
+    if r.returncode == 0:
+        return True, "identical"
+    said = (r.stdout.strip() or r.stderr.strip()).splitlines()[0]
+    m = re.search(r"differs in ([\d.]+%) of pixels.*largest error ([\d.]+) at \((\d+, \d+)\)",
+                  said)
+    if m:
+        return False, (f"differs in {m.group(1)} of pixels, largest error {m.group(2)} "
+                       f"at ({m.group(3)})")
+    m = re.search(r"size differs: (\S+) \(output\) vs (\S+) \(reference\)", said)
+    if m:
+        return False, f"differs in size: {m.group(1)} regenerated, {m.group(2)} committed"
+    return False, "differs: " + said.split(": ", 1)[-1]
+
+
+def pictures_page(lab, rows, stage, copies):
+    """stage/index.html: each picture's recipe and verdict, committed / regenerated /
+    difference side by side."""
+    def cell(p):
+        if p is None or not p.exists():
+            return "<td>-</td>"
+        src = html.escape(os.path.relpath(p, stage))
+        if p.suffix == ".csv":
+            return f'<td><a href="{src}">{html.escape(p.name)}</a></td>'
+        return f'<td><a href="{src}"><img src="{src}"></a></td>'
+    body = "".join(
+        f"<tr class='{status}'><td><b>{html.escape(r.name)}</b><br><code>"
+        f"{html.escape(r.text())}</code><br>{html.escape(words)}</td>"
+        + cell(old) + cell(new) + cell(diff) + "</tr>"
+        for r, old, new, diff, status, words in rows)
+    lab_id = html.escape(lab["id"])
+    (stage / "index.html").write_text(
+        f"<!doctype html><meta charset='utf-8'><title>Pictures: {lab_id}</title>"
+        "<style>body{font-family:sans-serif;margin:1.5em}img{width:300px;border:1px solid #ccc}"
+        "td{vertical-align:top;padding:4px;max-width:320px}code{font-size:90%}"
+        ".differs{background:#fff4e0}.missing{background:#fee}</style>"
+        f"<h1>{lab_id}: the handout's pictures remade from the solution</h1>"
+        f"<p>From handouts/images/{lab_id}/{PICTURES_FILE}. Not here: "
+        f"{len(copies)} reference(s) ({html.escape(', '.join(copies)) or 'none'}), which "
+        f"<code>tools/labs refs {lab_id}</code> remakes.</p>"
+        "<table><tr><th>picture, recipe, verdict</th><th>committed</th><th>regenerated</th>"
+        f"<th>difference</th></tr>{body}</table>\n", encoding="utf-8")
+
+
+def cmd_pictures(args):
+    """Remakes the handout's pictures that are not references, from the solution's driver, by
+    each lab's recipes (handouts/images/LAB/pictures.txt), into build/pictures/LAB/ with a
+    review page; --accept copies those that changed over the committed ones."""
+    labs = [find_lab(args.lab)] if args.lab else \
+        sorted(manifest()["labs"], key=lambda l: l["number"])
+    if not has_solutions():
+        die("pictures needs the solutions/ folder: the handout's pictures come from the solutions")
+    plans = [(lab, lab_recipes(ROOT, lab["id"])[0]) for lab in labs]  # bad input stops here
+    build_targets([f"lab{lab['number']}_solution_run" for lab, r in plans if r] + ["cg-compare"])
+    top = BUILD / "pictures"
+    summary, failed, accepted = [], 0, 0
+    for lab, recipes in plans:
+        stage = top / lab["id"]
+        shutil.rmtree(stage, ignore_errors=True)
+        stage.mkdir(parents=True)
+        copies = reference_copies(ROOT, lab["id"])
+        if not recipes:
+            say(f"{lab['id']}: no {PICTURES_FILE}; its {len(copies)} picture(s) are references' "
+                f"copies, which tools/labs refs {lab['id']} remakes")
+            summary.append((lab, 0, 0, 0))
+            continue
+        say(f"{lab['id']}: {len(recipes)} picture(s) from the solution's driver")
+        start = time.time()
+        made = make_pictures(lab, recipes, stage)
+        rows, counts = [], {"identical": 0, "differs": 0, "missing": 0}
+        for r in recipes:
+            old = ROOT / "handouts" / "images" / lab["id"] / r.name
+            new, why = made[r.name]
+            diff = stage / ("diff-" + r.name)
+            if new is None:
+                status, words = "missing", why
+                failed += r.kind != "none"  # a declared one is known; a failed run is not
+            else:
+                same, words = picture_verdict(old, new, diff)
+                status = "identical" if same else "differs"
+            counts[status] += 1
+            rows.append((r, old if old.exists() else None, new, diff if diff.exists() else None,
+                         status, words))
+            say(f"  {r.name}: {words}")
+        pictures_page(lab, rows, stage, copies)
+        say(f"  {counts['identical']} identical, {counts['differs']} differ, {counts['missing']} "
+            f"not reproducible ({time.time() - start:.0f} s); review page: {stage / 'index.html'}")
+        summary.append((lab, counts["identical"], counts["differs"], counts["missing"]))
+        if args.accept:
+            for r, old, new, diff, status, words in rows:
+                if status == "differs":
+                    shutil.copyfile(new, ROOT / "handouts" / "images" / lab["id"] / r.name)
+                    accepted += 1
+    if len(labs) > 1:
+        (top / "index.html").write_text(
+            "<!doctype html><meta charset='utf-8'><title>The handouts' pictures</title>"
+            "<style>body{font-family:sans-serif;margin:1.5em}td{padding:2px 10px}</style>"
+            "<h1>The handouts' pictures remade from the solutions</h1><table><tr><th>lab</th>"
+            "<th>identical</th><th>differ</th><th>not reproducible</th></tr>"
+            + "".join(f"<tr><td>" + (f"<a href='{l['id']}/index.html'>{l['id']}</a>"
+                                     if i + d + m else f"{l['id']} (references only)")
+                      + f"</td><td>{i}</td><td>{d}</td><td>{m}</td></tr>"
+                      for l, i, d, m in summary) + "</table>\n", encoding="utf-8")
+        say(f"every lab: {sum(s[1] for s in summary)} identical, {sum(s[2] for s in summary)} "
+            f"differ, {sum(s[3] for s in summary)} not reproducible; {top / 'index.html'}")
+    if args.accept:
+        say(f"accepted: {accepted} picture(s) written to handouts/images/. Look at them before "
+            "you commit.")
+    else:
+        say("nothing changed in handouts/; look at the review page, then rerun with --accept")
+    if failed:
+        die(f"{failed} recipe(s) did not run (see above)")
+
+
 def statistical(png):
     """A converged Monte Carlo reference: its preview PNG has the mean (.exr) beside it."""
     return png.with_suffix(".exr").exists()
@@ -1060,6 +1364,8 @@ def cmd_meta(args):
         meta_points(args)
     elif args.kind == "tasks":
         meta_tasks(args)
+    elif args.kind == "pictures":
+        meta_pictures(args)
     elif args.kind == "compare":
         # The students' compare tool keeps its promise: 0 pass, 1 fail, 2 unreadable.
         ref = ROOT / "tests" / "03-durer" / "ref" / "cube.png"
@@ -1465,6 +1771,62 @@ def meta_points(args):
     write_meta(args, "points", "handouts", not problems,
                f"{count} statements of points in {labs} handouts checked against their "
                f"rubrics, {len(problems)} problem(s)", checks=count)
+
+
+def pictures_problems(root):
+    """Every picture of a lab's handout folder is accounted for (meta.pictures): each file of
+    handouts/images/NN-slug/ (not mistakes/, which tools/labs refs makes) is a reference's copy,
+    the same bytes as tests/NN-slug/ref/ holds under its name, or has a recipe in the folder's
+    pictures.txt; every line of pictures.txt parses (picture_recipes) and names a picture that
+    is there. Folders not named like a lab (grader/, viewer/) are not checked. Returns
+    (problems, the files and recipes checked)."""
+    problems, count = [], 0
+    for folder in sorted((root / "handouts" / "images").glob("[0-9][0-9]-*")):
+        if not folder.is_dir():
+            continue
+        lab_id = folder.name
+        recipes, _, bad = picture_recipes(root, lab_id)
+        problems += bad
+        named = {r.name for r in recipes}
+        here = f"handouts/images/{lab_id}"
+        for r in recipes:
+            count += 1
+            if not (folder / r.name).is_file():
+                problems.append(f"{here}/{PICTURES_FILE}:{r.line}: {r.name} is not in {here}/ "
+                                f"(tools/labs pictures {lab_id} --accept makes it)")
+        for p in sorted(folder.iterdir()):
+            if not p.is_file() or p.name == PICTURES_FILE:
+                continue
+            count += 1
+            ref = root / "tests" / lab_id / "ref" / p.name
+            if ref.is_file():
+                if p.read_bytes() != ref.read_bytes():
+                    problems.append(f"{here}/{p.name}: not the same as tests/{lab_id}/ref/"
+                                    f"{p.name}, whose copy it is (tools/labs refs {lab_id} "
+                                    "--accept copies it)")
+            elif p.name not in named:
+                problems.append(f"{here}/{p.name}: neither a reference's copy (tests/{lab_id}/"
+                                f"ref/{p.name}) nor in {PICTURES_FILE}: say there how it is made")
+    return problems, count
+
+
+def meta_pictures(args):
+    """Every handout picture is a reference's copy or has a recipe (pictures_problems). With
+    --root DIR it checks the kit under DIR and only prints (exit 1 on any problem);
+    --self-test runs it on the planted fixture tools/fixtures/pictures/ and passes when it
+    reports exactly the lines of that fixture's expected.txt."""
+    if args.self_test:
+        planted_self_test(args, "pictures", pictures_problems, "unaccounted pictures")
+    root = Path(args.root).resolve() if args.root else ROOT
+    problems, count = pictures_problems(root)
+    for p in problems:
+        print(p)
+    if args.root:
+        print(f"{count} pictures and recipes, {len(problems)} problem(s)")
+        sys.exit(1 if problems else 0)
+    write_meta(args, "pictures", "handouts", not problems,
+               f"{count} handout pictures and recipes checked against the references and "
+               f"pictures.txt, {len(problems)} problem(s)", checks=count)
 
 
 TASK_ID = r"\d\d\.\d+"
@@ -1993,6 +2355,12 @@ def main():
     f = sub.add_parser("refs", help="re-render a lab's reference images for review")
     f.add_argument("lab")
     f.add_argument("--accept", action="store_true", help="replace the committed references")
+    pc = sub.add_parser("pictures", help="instructors: remake the handout's pictures that are "
+                        "not references (renders, window screenshots, study plots) from the "
+                        "solution, by handouts/images/LAB/pictures.txt, for review")
+    pc.add_argument("lab", nargs="?", help="lab id, number or name (default: every lab)")
+    pc.add_argument("--accept", action="store_true", help="copy the pictures that changed over "
+                    "the committed ones")
     mu = sub.add_parser(
         "mutant", help="instructors: make or remake a mutant, tests/LAB/mutants/NAME.patch",
         description="Writes tests/LAB/mutants/NAME.patch, a mutant: the solution with one "
@@ -2028,7 +2396,8 @@ def main():
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=["starter", "mutant", "refs", "rubric", "hostile", "release",
-                                    "gradescope", "compare", "citations", "points", "tasks"])
+                                    "gradescope", "compare", "citations", "points", "tasks",
+                                    "pictures"])
     m.add_argument("--patch")
     m.add_argument("--lab")
     m.add_argument("--binary")
@@ -2051,6 +2420,7 @@ def main():
         die(f"'{args.command}' takes no flags after --")
     {"setup": cmd_setup, "build": cmd_build, "run": cmd_run, "gallery": cmd_gallery,
      "test": cmd_test, "refs": cmd_refs, "calibrate": cmd_calibrate, "meta": cmd_meta, "grade": cmd_grade,
+     "pictures": cmd_pictures,
      "compare": cmd_compare, "release": cmd_release, "gradescope": cmd_gradescope,
      "mutant": cmd_mutant,
      "fuzz": cmd_fuzz}[
