@@ -121,19 +121,27 @@ def cmd_run(args):
 
 
 def cmd_gallery(args):
-    labs = manifest()["labs"]
+    # In chapter order (the manifest's is CMake's), each lab drawn with its pictures.txt's
+    # 'gallery:' arguments where it has them (lab 32: enough paths to look like its handout).
+    labs = sorted(manifest()["labs"], key=lambda l: l["number"])
+    drawn_with = {l["id"]: lab_recipes(ROOT, l["id"])[1] or [] for l in labs}
     solution = has_solutions()
     suffix = "_solution" if solution else ""
     build_targets([f"lab{l['number']}{suffix}_run" for l in labs])
     out = BUILD / "gallery"
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
-    cards, drawn, skipped = [], [], []
+    cards, drawn, skipped, took = [], [], [], {}
+    start = time.time()
     for lab in labs:
         exe = BUILD / "bin" / (lab["id"] + ("-solution" if solution else ""))
-        say(f"rendering {lab['id']} ({'solution' if solution else 'your code'})")
-        r = subprocess.run([str(exe), "--quiet", "--out", str(out / lab["id"])],
-                           capture_output=True, text=True)
+        extra = drawn_with[lab["id"]]
+        say(f"rendering {lab['id']} ({'solution' if solution else 'your code'})"
+            + (f" with {shlex.join(extra)}" if extra else ""))
+        began = time.time()
+        r = subprocess.run([str(exe), "--quiet", "--out", str(out / lab["id"])] + extra,
+                           capture_output=True, text=True, cwd=ROOT)
+        took[lab["id"]] = time.time() - began
         picture = out / lab["id"] / lab["picture"]
         handout = os.path.relpath(ROOT / "handouts" / f"{lab['id']}.md", out)
         if r.returncode in (0, 2) and picture.exists():
@@ -154,12 +162,13 @@ def cmd_gallery(args):
         "<style>body{font-family:sans-serif;margin:2em}figure{display:inline-block;"
         "margin:1em;width:420px;vertical-align:top}img{width:400px;border:1px solid #ccc}"
         ".missing{color:#a00}</style>\n"
-        f"<h1>The labs, {'solutions' if solution else 'your code'} on their default scenes</h1>\n"
+        f"<h1>The labs, {'solutions' if solution else 'your code'}, in chapter order</h1>\n"
         + "\n".join(cards) + "\n")
-    say(f"wrote {out / 'index.html'}: {len(drawn)} of {len(cards)} labs drawn")
+    say(f"wrote {out / 'index.html'}: {len(drawn)} of {len(cards)} labs drawn in "
+        f"{time.time() - start:.0f} s")
     for lab in labs:
         if lab["id"] in drawn:
-            say(f"  {lab['id']}: {out / lab['id'] / lab['picture']}")
+            say(f"  {lab['id']}: {out / lab['id'] / lab['picture']} ({took[lab['id']]:.1f} s)")
     for lab_id, why in skipped:
         say(f"  {lab_id}: not drawn ({why})")
 
@@ -2325,7 +2334,8 @@ def main():
     r.add_argument("lab", help="lab id, number or name: 03-durer, 03, durer")
     r.add_argument("--solution", action="store_true", help="the instructor's solution instead")
     r.add_argument("flags", nargs="*", help="after --: the lab's own flags (try -- --help)")
-    sub.add_parser("gallery", help="every lab's solution on its default scene: build/gallery/")
+    sub.add_parser("gallery", help="every lab's solution, in chapter order, on its default scene "
+                   "(or its pictures.txt's gallery: arguments): build/gallery/")
     t = sub.add_parser("test", help="build and run every test and the meta-checks, or only "
                        "one lab's: tools/labs test 03-durer")
     t.add_argument("lab", nargs="?", help="lab id, number or name: only that lab's targets, "
