@@ -2906,8 +2906,19 @@ META_KINDS = {
 
 
 def main():
+    # In the student release (no solutions/) the instructor's commands and flags still parse
+    # (and say they need the instructor's kit) but are not listed.
+    kit = has_solutions()
+    about = __doc__ if kit else __doc__.split("\nInstructors:")[0] + "\n"
+
+    def ih(text):
+        return {"help": text} if kit else {}
+
+    def iflag(text):
+        return text if kit else argparse.SUPPRESS
+
     p = argparse.ArgumentParser(
-        prog="tools/labs", description=__doc__,
+        prog="tools/labs", description=about,
         formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     sub.add_parser("setup", help="install the system packages (apt-get) and configure build/")
@@ -2915,9 +2926,10 @@ def main():
     b.add_argument("targets", nargs="*", metavar="TARGET")
     r = sub.add_parser("run", help="build and run one lab: tools/labs run 03-durer [-- flags]")
     r.add_argument("lab", help="lab id, number or name: 03-durer, 03, durer")
-    r.add_argument("--solution", action="store_true", help="the instructor's solution instead")
+    r.add_argument("--solution", action="store_true", help=iflag("the instructor's solution instead"))
     r.add_argument("flags", nargs="*", help="after --: the lab's own flags (try -- --help)")
-    sub.add_parser("gallery", help="every lab's solution, in chapter order, on its default scene "
+    sub.add_parser("gallery", help=("every lab's solution" if kit else "every lab as your code "
+                   "draws it") + ", in chapter order, on its default scene "
                    "(or its pictures.txt's gallery: arguments): build/gallery/")
     t = sub.add_parser("test", help="build and run every test and the meta-checks, or only "
                        "one lab's: tools/labs test 03-durer")
@@ -2927,10 +2939,10 @@ def main():
     g.add_argument("lab")
     g.add_argument("--submission", metavar="DIR", help="a folder with the student files "
                    "(default: labs/LAB); only the lab's student files are taken from it")
-    g.add_argument("--submissions", metavar="DIR", help="instructors: grade every "
-                   "sub-folder of DIR (one submission each) into a gradebook")
-    g.add_argument("--jobs", metavar="N", help="with --submissions: how many at a time "
-                   "(default: one per core)")
+    g.add_argument("--submissions", metavar="DIR", help=iflag("instructors: grade every "
+                   "sub-folder of DIR (one submission each) into a gradebook"))
+    g.add_argument("--jobs", metavar="N", help=iflag("with --submissions: how many at a time "
+                   "(default: one per core)"))
     g.add_argument("--format", choices=["text", "html", "gradescope", "classroom"],
                    default="text",
                    help="besides report.txt and report.html (always written): gradescope "
@@ -2944,26 +2956,26 @@ def main():
     c.add_argument("b", help="image to check")
     c.add_argument("--lab", help="use this lab's thresholds")
     c.add_argument("--diff", help="write the difference picture here")
-    rl = sub.add_parser("release", help="write the student release (no solutions, hidden "
-                        "variants or mutants) into DIR")
+    rl = sub.add_parser("release", **ih("write the student release (no solutions, hidden "
+                        "variants or mutants) into DIR"))
     rl.add_argument("dir")
-    cl = sub.add_parser("classroom", help="write a lab's GitHub Classroom template repository")
+    cl = sub.add_parser("classroom", **ih("write a lab's GitHub Classroom template repository"))
     cl.add_argument("lab")
     cl.add_argument("dir")
-    gs = sub.add_parser("gradescope", help="write a lab's Gradescope autograder zip")
+    gs = sub.add_parser("gradescope", **ih("write a lab's Gradescope autograder zip"))
     gs.add_argument("lab")
     gs.add_argument("--out", metavar="DIR", help="default build/gradescope/LAB")
-    f = sub.add_parser("refs", help="re-render a lab's reference images for review")
+    f = sub.add_parser("refs", **ih("re-render a lab's reference images for review"))
     f.add_argument("lab")
     f.add_argument("--accept", action="store_true", help="replace the committed references")
-    pc = sub.add_parser("pictures", help="instructors: remake the handout's pictures that are "
+    pc = sub.add_parser("pictures", **ih("instructors: remake the handout's pictures that are "
                         "not references (renders, window screenshots, study plots) from the "
-                        "solution, by handouts/images/LAB/pictures.txt, for review")
+                        "solution, by handouts/images/LAB/pictures.txt, for review"))
     pc.add_argument("lab", nargs="?", help="lab id, number or name (default: every lab)")
     pc.add_argument("--accept", action="store_true", help="copy the pictures that changed over "
                     "the committed ones")
     mu = sub.add_parser(
-        "mutant", help="instructors: make or remake a mutant, tests/LAB/mutants/NAME.patch",
+        "mutant", **ih("instructors: make or remake a mutant, tests/LAB/mutants/NAME.patch"),
         description="Writes tests/LAB/mutants/NAME.patch, a mutant: the solution with one "
         "classic mistake, as a header (Mutant, Caught-by, Expect) and a diff against one file "
         "of solutions/LAB/ (common/README.md, 'Mutants'). Copy the solution file, put the "
@@ -2987,12 +2999,12 @@ def main():
                     "that must fail")
     mu.add_argument("--expect", metavar="WORDS", help="the Expect: line, words the test's "
                     "failure (and the grader's reason) must say")
-    c = sub.add_parser("calibrate", help="instructors: a statistical lab's tests at more seeds "
-                       "(the solution must pass at each, every mutant must be caught at each)")
+    c = sub.add_parser("calibrate", **ih("instructors: a statistical lab's tests at more seeds "
+                       "(the solution must pass at each, every mutant must be caught at each)"))
     c.add_argument("lab")
     c.add_argument("--seeds", type=int, default=20)
-    fz = sub.add_parser("fuzz", help="instructors: a long libFuzzer session on one parser "
-                        "(tests/fuzz/): tools/labs fuzz scene --minutes 10")
+    fz = sub.add_parser("fuzz", **ih("instructors: a long libFuzzer session on one parser "
+                        "(tests/fuzz/): tools/labs fuzz scene --minutes 10"))
     fz.add_argument("target", choices=["durer", "scene", "obj", "points"])
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
