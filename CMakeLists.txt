@@ -174,6 +174,18 @@ cg_add_lab(16-opengl
     WINDOW_TEST lamp.png --width 96 --height 72
     PICTURE lamp.png)
 
+# Lab 17's tests hold the student's compositing against OpenImageIO's ImageBufAlgo (over,
+# premult, resize, ...), and its study rounds buffers by OpenImageIO's own conversions: LIBS.
+cg_add_lab(17-compositing
+    TITLE   "Image compositing: premultiplied alpha, Porter-Duff operators, linear light, MIP pyramids"
+    HEADER  compositing.h
+    STUDENT compositing.cpp
+    GIVEN   pictures.cpp study.cpp
+    LIBS    OpenImageIO::OpenImageIO
+    DRIVER_LIBS cg_viewer
+    WINDOW_TEST linear_vs_encoded.png
+    PICTURE operators.png)
+
 cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h
