@@ -34,11 +34,7 @@ void place(cg::Image& out, const cg::Image& panel, int column, int row) {
 
 // An opaque premultiplied layer of one colour (alpha 1, so premultiplied and straight agree).
 cg::Image solid(int width, int height, glm::vec3 colour) {
-    cg::Image out(width, height, 4);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            setPixel(out, x, y, Rgba(colour, 1.0f));
-    return out;
+    return mapPixels(cg::Image(width, height, 4), [&](Rgba) { return Rgba(colour, 1.0f); });
 }
 
 // A layer stored as Task 17.5's images are: straight colour, sRGB-encoded, linear alpha.
@@ -138,10 +134,9 @@ cg::Image linearVsEncodedPicture() {
         rings = either(rings, ring(mid, r, r + 1.2));
     pairs.push_back({asStoredInPng(paintLayer(rings, {1, 1, 1}, 1, s, s, kSubsamples)),
                      asStoredInPng(solid(s, s, {0, 0, 0}))});
-    cg::Image ramp(s, s, 4); // straight white, alpha from 0 at the left to 1 at the right
-    for (int y = 0; y < s; ++y)
-        for (int x = 0; x < s; ++x)
-            setPixel(ramp, x, y, Rgba(1, 1, 1, (x + 0.5f) / s));
+    cg::Image ramp(s, s, 4, 1.0f); // straight white, alpha from 0 at the left to 1 at the right
+    for (size_t i = 0; i < ramp.data.size(); i += 4)
+        ramp.data[i + 3] = (float((i / 4) % size_t(s)) + 0.5f) / float(s);
     pairs.push_back({ramp, asStoredInPng(solid(s, s, {0, 0, 0}))});
     pairs.push_back({asStoredInPng(paintLayer(disc(mid, 30), {0, 0, 1}, 0.5f, s, s, kSubsamples)),
                      asStoredInPng(solid(s, s, {1, 1, 0}))});
@@ -185,11 +180,12 @@ cg::Image mipPicture(int width, int height) {
                                      std::to_string(level.height) + " pixels of " +
                                      std::to_string(level.channels) + " channels");
         cg::Image big(width, height, 4); // each pixel of the level a block of the base's size
-        for (int y = 0; y < height; ++y)
+        for (int y = 0; y < height; ++y) {
+            const int row = std::min(level.height - 1, y * level.height / height);
             for (int x = 0; x < width; ++x)
                 setPixel(big, x, y,
-                         pixelAt(level, std::min(level.width - 1, x * level.width / width),
-                                 std::min(level.height - 1, y * level.height / height)));
+                         pixelAt(level, std::min(level.width - 1, x * level.width / width), row));
+        }
         place(out, onCheckerboard(big), int(k), 0);
     }
     return out;
