@@ -120,8 +120,10 @@ inline void expectClose(const cg::Image& got, const cg::Image& want, double tole
     ASSERT_EQ(got.width, want.width) << "width. " << hint;
     ASSERT_EQ(got.height, want.height) << "height. " << hint;
     const Difference d = difference(got, want);
+    std::ostringstream tol; // 6 digits: 4e-07, not 3.9999999999999998e-07
+    tol << tolerance;
     EXPECT_LE(d.largest, tolerance)
-        << d.where(got, want) << " (tolerance " << tolerance << "). " << hint;
+        << d.where(got, want) << " (tolerance " << tol.str() << "). " << hint;
 }
 
 inline std::string show(Rgba v) {
