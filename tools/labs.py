@@ -81,11 +81,18 @@ def manifest():
     return data
 
 
-def find_lab(name):
+def find_lab(name, configured=False):
     labs = manifest()["labs"]
     for lab in labs:
         if name in (lab["id"], lab["number"], lab["id"].split("-", 1)[1]):
             return lab
+    if not configured and (BUILD / "CMakeCache.txt").exists() and \
+            any(d.name == name or d.name.startswith(name + "-") or d.name.endswith("-" + name)
+                for d in (ROOT / "labs").iterdir()):
+        # A lab added since the build was configured: configure again, which registers it.
+        if run(["cmake", BUILD], stdout=subprocess.DEVNULL) != 0:
+            die("cmake could not reconfigure the build (see the messages above)")
+        return find_lab(name, configured=True)
     die(f"no lab '{name}'; the labs are: "
         + ", ".join(sorted(l["id"] for l in labs)))
 
