@@ -174,6 +174,14 @@ cg_add_lab(16-opengl
     WINDOW_TEST lamp.png --width 96 --height 72
     PICTURE lamp.png)
 
+cg_add_lab(22-splines
+    TITLE   "Spline curves: Hermite, Bezier, Catmull-Rom and its parameterizations, B-splines, subdivision"
+    HEADER  splines.h
+    STUDENT splines.cpp
+    DRIVER_LIBS cg_viewer
+    WINDOW_TEST parameterizations.png
+    PICTURE parameterizations.png)
+
 cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h
