@@ -234,7 +234,8 @@ TEST(Extremes, Task6_CollinearChordalStaysOnTheSegment) {
             const Point want = (1 - t) * diagonal[i + 1] + t * diagonal[i + 2];
             EXPECT_TRUE(near(q, want, 1e-12))
                 << "chordal, segment " << i << ", t = " << t
-                << ": collinear points, knots their distances: the segment itself";
+                << ": with knots spaced by the distances themselves (not their squares), "
+                   "collinear points give the segment itself, at an even pace (§22.4.1)";
             EXPECT_EQ(q.x, q.y) << "off the line y = x";
         }
 }
