@@ -338,20 +338,20 @@ TEST(Unit, Task7_BasisExactValues) {
          {1.0 / 48, 23.0 / 48, 23.0 / 48, 1.0 / 48}}};
     const double ts[] = {0, 1, 0.5};
     for (int k = 0; k < 3; ++k) {
-        const std::array<double, 4> b = bsplineBasis(ts[k]);
+        const std::array<double, 4> weights = bsplineBasis(ts[k]);
         for (int j = 0; j < 4; ++j)
-            EXPECT_NEAR(b[std::size_t(j)], want[std::size_t(k)][std::size_t(j)], 1e-15)
+            EXPECT_NEAR(weights[std::size_t(j)], want[std::size_t(k)][std::size_t(j)], 1e-15)
                 << "b_" << j << "(" << ts[k] << "): " << hint;
     }
 }
 
 TEST(Unit, Task7_BasisSumsToOne) {
     for (double t : {0.0, 0.05, 0.2, 0.3, 0.5, 0.6, 0.8, 0.99, 1.0}) {
-        const std::array<double, 4> b = bsplineBasis(t);
-        EXPECT_NEAR(b[0] + b[1] + b[2] + b[3], 1.0, 1e-15)
-            << "t = " << t << ": the four B-spline weights must sum to one, or the curve moves "
-            << "when the points move together (it is not affine-invariant) (§22.5)";
-        for (double w : b)
+        const std::array<double, 4> weights = bsplineBasis(t);
+        EXPECT_NEAR(weights[0] + weights[1] + weights[2] + weights[3], 1.0, 1e-15)
+            << "t = " << t << ": the four B-spline weights must sum to one, or moving every "
+            << "point by the same offset does not move the curve by it (§22.5)";
+        for (double w : weights)
             EXPECT_GE(w, 0.0) << "t = " << t << ": a B-spline weight is never negative";
     }
 }
