@@ -227,9 +227,10 @@ cg_write_lab_manifest()
 # one line and exit 1, not an abort (common/src/cli.cpp ends any uncaught exception so).
 if(TARGET lab03_run)
     add_test(NAME common.driver_away_from_its_build
-             COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:lab03_run>
+             COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:lab03_run> -DAWAY=ON
+                     "-DEXPECT=cg-source-root.txt is missing" -DNAME=driver-away
                      -DWORK=${CMAKE_BINARY_DIR}/test-output/driver-away
-                     -P ${CMAKE_SOURCE_DIR}/common/cmake/DriverAway.cmake)
+                     -P ${CMAKE_SOURCE_DIR}/common/cmake/BadInput.cmake)
     set_tests_properties(common.driver_away_from_its_build PROPERTIES LABELS "common" TIMEOUT 60)
 endif()
 

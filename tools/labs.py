@@ -2034,6 +2034,20 @@ def meta_mutant_planted(args):
                if not problems else f"{len(problems)} problem(s)", checks=checks)
 
 
+def checked_tree(args, check, counted):
+    """What every planted-fixture meta-check shares: `check(root)` on the kit, or with --root
+    DIR on that folder, its problems printed; with --root it ends there (exit 1 on any problem;
+    `counted` names what `check` counted). Returns (root, problems, count)."""
+    root = Path(args.root).resolve() if args.root else ROOT
+    problems, count = check(root)
+    for p in problems:
+        print(p)
+    if args.root:
+        print(f"{count} {counted}, {len(problems)} problem(s)")
+        sys.exit(1 if problems else 0)
+    return root, problems, count
+
+
 def planted_self_test(args, kind, check, what):
     """A meta-check's --self-test: runs `check` (a folder -> (problems, count)) on the planted
     fixture tools/fixtures/<kind>/ and passes only when it reports exactly the lines of that
@@ -2128,13 +2142,7 @@ def meta_citations(args):
 
     if args.self_test:
         planted_self_test(args, "citations", check, "bad citations")
-    root = Path(args.root).resolve() if args.root else ROOT
-    problems, count = check(root)
-    for p in problems:
-        print(p)
-    if args.root:
-        print(f"{count} citations, {len(problems)} problem(s)")
-        sys.exit(1 if problems else 0)
+    root, problems, count = checked_tree(args, check, "citations")
     write_meta(args, "citations", "kit", not problems,
                f"{count} citations checked against handouts/book/contents.txt, "
                f"{len(problems)} problem(s)", checks=count)
@@ -2288,13 +2296,7 @@ def meta_points(args):
     exactly the lines of that fixture's expected.txt."""
     if args.self_test:
         planted_self_test(args, "points", points_problems, "disagreements")
-    root = Path(args.root).resolve() if args.root else ROOT
-    problems, count = points_problems(root)
-    for p in problems:
-        print(p)
-    if args.root:
-        print(f"{count} statements of points, {len(problems)} problem(s)")
-        sys.exit(1 if problems else 0)
+    root, problems, count = checked_tree(args, points_problems, "statements of points")
     labs = len(list(root.glob("tests/*/rubric.json")))
     write_meta(args, "points", "handouts", not problems,
                f"{count} statements of points in {labs} handouts checked against their "
@@ -2345,13 +2347,7 @@ def meta_pictures(args):
     reports exactly the lines of that fixture's expected.txt."""
     if args.self_test:
         planted_self_test(args, "pictures", pictures_problems, "unaccounted pictures")
-    root = Path(args.root).resolve() if args.root else ROOT
-    problems, count = pictures_problems(root)
-    for p in problems:
-        print(p)
-    if args.root:
-        print(f"{count} pictures and recipes, {len(problems)} problem(s)")
-        sys.exit(1 if problems else 0)
+    root, problems, count = checked_tree(args, pictures_problems, "pictures and recipes")
     write_meta(args, "pictures", "handouts", not problems,
                f"{count} handout pictures and recipes checked against the references and "
                f"pictures.txt, {len(problems)} problem(s)", checks=count)
@@ -2494,16 +2490,15 @@ def meta_tasks(args):
     if args.self_test:
         planted_self_test(args, "tasks", lambda f: tasks_problems(f, labs_of(f)),
                           "disagreements")
-    root = Path(args.root).resolve() if args.root else ROOT
-    labs = [l for l in labs_of(root) if not args.lab or l["id"] == args.lab]
-    if not labs:
-        die(f"meta tasks: no lab '{args.lab}' in the manifest")
-    problems, count = tasks_problems(root, labs)
-    for p in problems:
-        print(p)
-    if args.root:
-        print(f"{count} task ids, {len(problems)} problem(s)")
-        sys.exit(1 if problems else 0)
+    def chosen(root):
+        labs = [l for l in labs_of(root) if not args.lab or l["id"] == args.lab]
+        if not labs:
+            die(f"meta tasks: no lab '{args.lab}' in the manifest")
+        return labs
+
+    root, problems, count = checked_tree(args, lambda r: tasks_problems(r, chosen(r)),
+                                         "task ids")
+    labs = chosen(root)
     write_meta(args, "tasks", args.lab or "labs", not problems,
                f"{count} task ids in {len(labs)} lab(s)' driver, handout and student files "
                f"checked against the rubric, {len(problems)} problem(s)", checks=count)
@@ -2758,13 +2753,7 @@ def meta_leaks(args):
     a solution body, against the threshold LEAK_RUN."""
     if args.self_test:
         planted_self_test(args, "leaks", leak_problems, "leaks")
-    root = Path(args.root).resolve() if args.root else ROOT
-    problems, count = leak_problems(root)
-    for p in problems:
-        print(p)
-    if args.root:
-        print(f"{count} files with code, {len(problems)} leak(s)")
-        sys.exit(1 if problems else 0)
+    root, problems, count = checked_tree(args, leak_problems, "files with code")
     run, where = longest_shared_run(given_files(root), below=LEAK_RUN)
     write_meta(args, "leaks", "kit", not problems,
                f"{count} given files with code, none holds {LEAK_RUN} tokens in a row of a "
