@@ -77,7 +77,12 @@ include(common/cmake/CgLab.cmake)
 # A meta-check's planted fixture (tools/fixtures/KIND/) proves the check bites: the self-test
 # wants exactly the fixture's expected.txt (meta.KIND.planted), and the plain check run on the
 # fixture must fail (meta.KIND.planted_fails).
+# With PLAIN, also the kit-wide check itself, meta.KIND (tools/labs.py meta KIND).
 function(cg_planted_meta_check kind)
+    if("PLAIN" IN_LIST ARGN)
+        add_test(NAME meta.${kind}
+                 COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta ${kind})
+    endif()
     add_test(NAME meta.${kind}.planted
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta ${kind}
                      --self-test)
@@ -261,15 +266,11 @@ if(CG_HAVE_SOLUTIONS)
     # in tools/labs.py, meta_citations). The planted fixture (tools/fixtures/citations/) proves
     # the check bites: the self-test wants exactly its expected.txt, and the plain check on it
     # must fail.
-    add_test(NAME meta.citations
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta citations)
-    cg_planted_meta_check(citations)
+    cg_planted_meta_check(citations PLAIN)
     # Each handout's points table, and what it says of hidden checks, agrees with its lab's
     # rubric (tools/labs.py, points_problems); the planted fixture (tools/fixtures/points/)
     # proves it bites, as the citations' does.
-    add_test(NAME meta.points
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta points)
-    cg_planted_meta_check(points)
+    cg_planted_meta_check(points PLAIN)
     # Each lab's task ids agree with its rubric's visible tasks: its driver's TaskSurvey, its
     # handout's '## Task NN.k' headings and its student files' opening comments (tools/labs.py,
     # tasks_problems). One test per lab, labelled with it, so that tools/labs test LAB runs it;
@@ -286,16 +287,12 @@ if(CG_HAVE_SOLUTIONS)
     # logic, its names changed or its lines reflowed: tokens compared, names aside
     # (tools/labs.py, token_leak). The planted fixture (tools/fixtures/leaks/: lab 15's old
     # renderer.cpp, with Task 15.7's loops in it) proves it bites, as the citations' does.
-    add_test(NAME meta.leaks
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta leaks)
-    cg_planted_meta_check(leaks)
+    cg_planted_meta_check(leaks PLAIN)
     # Every picture of a lab's handout folder is a reference's copy (the same bytes) or has a
     # recipe in its pictures.txt, whose lines all parse and name a picture that is there
     # (tools/labs.py, pictures_problems; tools/labs pictures remakes them); the planted fixture
     # (tools/fixtures/pictures/) proves it bites, as the citations' does.
-    add_test(NAME meta.pictures
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/labs.py meta pictures)
-    cg_planted_meta_check(pictures)
+    cg_planted_meta_check(pictures PLAIN)
     # A mutant's check reads its patch's header when it runs: copies of lab 03's x-not-flipped
     # with a planted fault each (Expect or Caught-by edited, Caught-by gone, the diff edited and
     # not rebuilt, a context that no longer applies) must fail for that fault's own reason,

@@ -2034,10 +2034,14 @@ def meta_mutant_planted(args):
                if not problems else f"{len(problems)} problem(s)", checks=checks)
 
 
-def checked_tree(args, check, counted):
-    """What every planted-fixture meta-check shares: `check(root)` on the kit, or with --root
-    DIR on that folder, its problems printed; with --root it ends there (exit 1 on any problem;
-    `counted` names what `check` counted). Returns (root, problems, count)."""
+def checked_tree(args, check, counted, kind=None, planted=None):
+    """What every planted-fixture meta-check shares: with --self-test and `kind`, the check on
+    its planted fixture (planted_self_test; `planted` names what it plants); else `check(root)`
+    on the kit, or with --root DIR on that folder, its problems printed; with --root it ends
+    there (exit 1 on any problem; `counted` names what `check` counted). Returns (root,
+    problems, count)."""
+    if args.self_test and kind:
+        planted_self_test(args, kind, check, planted)
     root = Path(args.root).resolve() if args.root else ROOT
     problems, count = check(root)
     for p in problems:
@@ -2140,9 +2144,8 @@ def meta_citations(args):
                                         f"there")
         return problems, count
 
-    if args.self_test:
-        planted_self_test(args, "citations", check, "bad citations")
-    root, problems, count = checked_tree(args, check, "citations")
+    root, problems, count = checked_tree(args, check, "citations", "citations",
+                                         "bad citations")
     write_meta(args, "citations", "kit", not problems,
                f"{count} citations checked against handouts/book/contents.txt, "
                f"{len(problems)} problem(s)", checks=count)
@@ -2294,9 +2297,8 @@ def meta_points(args):
     With --root DIR it checks the kit under DIR and only prints (exit 1 on any problem);
     --self-test runs it on the planted fixture tools/fixtures/points/ and passes when it reports
     exactly the lines of that fixture's expected.txt."""
-    if args.self_test:
-        planted_self_test(args, "points", points_problems, "disagreements")
-    root, problems, count = checked_tree(args, points_problems, "statements of points")
+    root, problems, count = checked_tree(args, points_problems, "statements of points", "points",
+                                         "disagreements")
     labs = len(list(root.glob("tests/*/rubric.json")))
     write_meta(args, "points", "handouts", not problems,
                f"{count} statements of points in {labs} handouts checked against their "
@@ -2345,9 +2347,8 @@ def meta_pictures(args):
     --root DIR it checks the kit under DIR and only prints (exit 1 on any problem);
     --self-test runs it on the planted fixture tools/fixtures/pictures/ and passes when it
     reports exactly the lines of that fixture's expected.txt."""
-    if args.self_test:
-        planted_self_test(args, "pictures", pictures_problems, "unaccounted pictures")
-    root, problems, count = checked_tree(args, pictures_problems, "pictures and recipes")
+    root, problems, count = checked_tree(args, pictures_problems, "pictures and recipes", "pictures",
+                                         "unaccounted pictures")
     write_meta(args, "pictures", "handouts", not problems,
                f"{count} handout pictures and recipes checked against the references and "
                f"pictures.txt, {len(problems)} problem(s)", checks=count)
@@ -2751,9 +2752,8 @@ def meta_leaks(args):
     it) and passes when it reports exactly the lines of its expected.txt. The kit's check
     also says how near the clean files come: the most tokens in a row any of them shares with
     a solution body, against the threshold LEAK_RUN."""
-    if args.self_test:
-        planted_self_test(args, "leaks", leak_problems, "leaks")
-    root, problems, count = checked_tree(args, leak_problems, "files with code")
+    root, problems, count = checked_tree(args, leak_problems, "files with code", "leaks",
+                                         "leaks")
     run, where = longest_shared_run(given_files(root), below=LEAK_RUN)
     write_meta(args, "leaks", "kit", not problems,
                f"{count} given files with code, none holds {LEAK_RUN} tokens in a row of a "
