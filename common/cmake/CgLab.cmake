@@ -13,6 +13,8 @@
 #                                          # calls the student's functions (compiled once)
 #       DRIVER_LIBS cg_viewer              # more libraries for the driver (cg_viewer: --window)
 #       LIBS cg_raytrace                   # more libraries for the lab's code (every flavour)
+#       TEST_LIBS PkgConfig::FFTW3         # libraries only the tests link (a reference library:
+#                                          # the student's code cannot call what it is held to)
 #       WINDOW_TEST raycast.png --width 64 # the --window path under xvfb-run: the window's last
 #                                          # frame must be this picture the driver writes (with
 #                                          # these flags); run with the solution
@@ -122,7 +124,7 @@ set_target_properties(cg_pch_driver cg_pch_lab cg_pch_test PROPERTIES CXX_COMPIL
 
 function(cg_add_lab id)
     cmake_parse_arguments(LAB "" "TITLE;HEADER;PICTURE;MUST_NOT_COMPILE;BENCHMARK"
-                          "STUDENT;DATA_EXTRA;GIVEN;DRIVER_LIBS;WINDOW_TEST;LIBS" ${ARGN})
+                          "STUDENT;DATA_EXTRA;GIVEN;DRIVER_LIBS;WINDOW_TEST;LIBS;TEST_LIBS" ${ARGN})
     string(REGEX MATCH "^[0-9][0-9]" nn "${id}")
     set(labdir ${CMAKE_SOURCE_DIR}/labs/${id})
     set(soldir ${CMAKE_SOURCE_DIR}/solutions/${id})
@@ -167,6 +169,7 @@ function(cg_add_lab id)
     target_link_libraries(lab${nn}_driver PRIVATE cg ${LAB_LIBS} ${LAB_DRIVER_LIBS})
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_DRIVER_LIBS "${LAB_DRIVER_LIBS}")
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_LIBS "${LAB_LIBS}")
+    set_property(GLOBAL PROPERTY CG_LAB_${nn}_TEST_LIBS "${LAB_TEST_LIBS}")
 
     # Hidden variants (tests/<id>/hidden/) are compiled in when present: the instructor's kit
     # has them, the student release does not.
@@ -193,7 +196,8 @@ function(cg_add_lab id)
             target_compile_definitions(lab${nn}_testobj PRIVATE CG_LAB_${KEY}=${value})
         endif()
     endforeach()
-    target_link_libraries(lab${nn}_testobj PRIVATE cg cg_test GTest::gtest ${LAB_LIBS})
+    target_link_libraries(lab${nn}_testobj PRIVATE cg cg_test GTest::gtest ${LAB_LIBS}
+                          ${LAB_TEST_LIBS})
 
     set(student_files "")
     foreach(f IN LISTS LAB_STUDENT)
@@ -419,7 +423,8 @@ function(_cg_lab_test_binary id nn target lablib driver)
     # #include, so it compiles in milliseconds (there are ~140 of them; cg/src/lab_driver.cpp).
     file(CONFIGURE OUTPUT ${gen} CONTENT "namespace cg::testing::detail {\nconst char* labDriverPathText() { return \"${driver}\"; }\n}\n")
     add_executable(${target} $<TARGET_OBJECTS:lab${nn}_testobj> ${gen})
-    target_link_libraries(${target} PRIVATE ${lablib} cg cg_test GTest::gtest)
+    get_property(test_libs GLOBAL PROPERTY CG_LAB_${nn}_TEST_LIBS)
+    target_link_libraries(${target} PRIVATE ${lablib} cg cg_test GTest::gtest ${test_libs})
     get_filename_component(driver_name ${driver} NAME)
     string(REGEX MATCH "^[0-9][0-9]" driver_nn "${driver_name}")
     if(driver_name MATCHES "-solution$")
