@@ -32,6 +32,11 @@ target_link_libraries(cg-viewer-demo PRIVATE cg_viewer)
 add_library(cg_raytrace STATIC src/raytrace.cpp)
 target_link_libraries(cg_raytrace PUBLIC cg PRIVATE embree)
 
+# The mesh layer (cg/mesh.h): an indexed triangle mesh, its picture (through cg_raytrace) and
+# OBJ output, for the modelling labs.
+add_library(cg_mesh STATIC src/mesh.cpp)
+target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace)
+
 # OpenGL for the shader labs (cg/gl.h): a headless context through EGL (Mesa's surfaceless
 # platform: no display, no GPU), render targets, shader programs, meshes; GL and EGL functions
 # from libepoxy.

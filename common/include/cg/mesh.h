@@ -1,0 +1,54 @@
+// An indexed triangle mesh and a picture of it: the mesh layer the modelling labs share (23
+// subdivision and 24 implicits; 08, 09, 25 and 34 build on it). A lab's own surface type (a
+// quad mesh, a half-edge structure) is the lab's; it hands a TriMesh here to be drawn, measured
+// or written out for another viewer.
+// Library cg_mesh (links Embree through cg_raytrace): cg_add_lab(... LIBS cg_mesh).
+#pragma once
+#include "cg/camera.h"
+#include "cg/image.h"
+
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace cg {
+
+struct TriMesh {
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::ivec3> triangles; // indices into positions, counter-clockwise from the front
+};
+
+// Why a mesh cannot be drawn or measured ("triangle 12 names vertex 40 of 38", "vertex 3 is not
+// a finite point"), or empty if it can. Degenerate (zero-area) triangles are allowed.
+std::string meshProblem(const TriMesh& mesh);
+
+// The axis-aligned box around the positions: lo and hi corners (both 0 for an empty mesh).
+void meshBounds(const TriMesh& mesh, glm::dvec3& lo, glm::dvec3& hi);
+
+// A perspective camera that sees the whole mesh: it looks at the centre of the mesh's bounding
+// box from `direction` (need not be unit), far enough that the box's bounding sphere fills
+// `fill` of the smaller side of the view.
+Camera frameMesh(const TriMesh& mesh, const glm::dvec3& direction = {1.0, 0.8, 1.6},
+                 double verticalFovDegrees = 30.0, double fill = 0.85);
+
+struct MeshPicture {
+    int width = 256;
+    int height = 256;
+    glm::vec3 front{0.80f, 0.62f, 0.42f};   // linear albedo of the front side
+    glm::vec3 back{0.25f, 0.35f, 0.80f};    // the back side: a hole or a flipped face shows blue
+    glm::vec3 background{1.0f, 1.0f, 1.0f};
+    bool edges = true;                      // draw every triangle's edges, one pixel wide
+    glm::vec3 edgeColour{0.08f, 0.08f, 0.08f};
+};
+
+// Draws the mesh from `camera`: one ray per pixel centre (Embree, cg/raytrace.h), flat shading
+// by a light at the eye (|n.v| times the side's albedo, plus 0.15 ambient), so facets show
+// exactly the triangles the mesh has. Linear RGB; saveImage(..., "x.png") encodes it.
+// Throws cg::InputError with meshProblem() if the mesh cannot be drawn.
+Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style = {});
+
+// Writes the mesh as a Wavefront OBJ (v and f lines, 1-based), for a viewer such as Blender or
+// MeshLab. Throws cg::InputError naming the path if it cannot be written.
+void saveObj(const TriMesh& mesh, const std::string& path);
+
+} // namespace cg

@@ -1,0 +1,149 @@
+#include "cg/mesh.h"
+
+#include "cg/error.h"
+#include "cg/parallel.h"
+#include "cg/raytrace.h"
+#include "cg/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace cg {
+
+std::string meshProblem(const TriMesh& mesh) {
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::dvec3& p = mesh.positions[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            return "vertex " + std::to_string(i) + " is not a finite point";
+    }
+    const long n = long(mesh.positions.size());
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const int v = mesh.triangles[t][k];
+            if (v < 0 || v >= n)
+                return "triangle " + std::to_string(t) + " names vertex " + std::to_string(v) +
+                       " of " + std::to_string(n);
+        }
+    return "";
+}
+
+void meshBounds(const TriMesh& mesh, glm::dvec3& lo, glm::dvec3& hi) {
+    lo = hi = glm::dvec3(0.0);
+    if (mesh.positions.empty()) return;
+    lo = hi = mesh.positions[0];
+    for (const glm::dvec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+}
+
+Camera frameMesh(const TriMesh& mesh, const glm::dvec3& direction, double verticalFovDegrees,
+                 double fill) {
+    glm::dvec3 lo, hi;
+    meshBounds(mesh, lo, hi);
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-9);
+    const double halfAngle = 0.5 * glm::radians(verticalFovDegrees);
+    // The sphere's silhouette subtends asin(r / d); it should be `fill` of the half-angle.
+    const double distance = radius / std::sin(std::max(fill, 1e-3) * halfAngle);
+    Camera camera;
+    camera.verticalFovDegrees = verticalFovDegrees;
+    camera.target = centre;
+    camera.position = centre + distance * glm::normalize(direction);
+    const glm::dvec3 view = glm::normalize(centre - camera.position);
+    camera.up = std::abs(view.y) > 0.99 ? glm::dvec3(0.0, 0.0, -1.0) : glm::dvec3(0.0, 1.0, 0.0);
+    camera.zNear = std::max(distance - radius, 1e-6) * 0.5;
+    camera.zFar = (distance + radius) * 2.0;
+    return camera;
+}
+
+Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style) {
+    const std::string problem = meshProblem(mesh);
+    if (!problem.empty()) throw InputError("renderMesh: " + problem);
+    if (style.width < 1 || style.height < 1)
+        throw InputError("renderMesh: the picture must be at least 1 x 1 pixels");
+    if (const char* why = cameraProblem(camera); why && *why)
+        throw InputError(std::string("renderMesh: ") + why);
+
+    Scene scene;
+    scene.camera = camera;
+    scene.triangles.reserve(mesh.triangles.size());
+    for (const glm::ivec3& t : mesh.triangles) {
+        Triangle tri;
+        for (int k = 0; k < 3; ++k) tri.p[k] = mesh.positions[size_t(t[k])];
+        const glm::dvec3 n = glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
+        const double len = glm::length(n);
+        for (int k = 0; k < 3; ++k) tri.n[k] = len > 0 ? n / len : glm::dvec3(0.0, 0.0, 1.0);
+        scene.triangles.push_back(tri);
+    }
+    const RayScene rays(scene);
+
+    const int w = style.width, h = style.height;
+    const double aspect = double(w) / h;
+    const glm::dmat4 toWorld = camera.cameraToWorld();
+    const bool ortho = camera.projection == Camera::Projection::Orthographic;
+    const double window = camera.viewWindowHeight();
+    Image image(w, h, 3);
+    parallelTiles(w, h, 16, [&](const Tile& tile) {
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                // The pixel centre on the view window at distance 1 (camera space, -z forward).
+                const double u = (2.0 * (x + 0.5) / w - 1.0) * 0.5 * window * aspect;
+                const double v = (1.0 - 2.0 * (y + 0.5) / h) * 0.5 * window;
+                glm::dvec3 origin, dir;
+                if (ortho) {
+                    origin = glm::dvec3(toWorld * glm::dvec4(u, v, 0.0, 1.0));
+                    dir = glm::dvec3(toWorld * glm::dvec4(0.0, 0.0, -1.0, 0.0));
+                } else {
+                    origin = camera.position;
+                    dir = glm::dvec3(toWorld * glm::dvec4(u, v, -1.0, 0.0));
+                }
+                glm::vec3 colour = style.background;
+                const auto hit = rays.closestHit(origin, dir, camera.zNear);
+                if (hit) {
+                    const glm::dvec3 n = hit->faceNormal;
+                    const glm::dvec3 unitDir = glm::normalize(dir);
+                    const double facing = glm::dot(n, -unitDir);
+                    const glm::vec3 albedo = facing >= 0.0 ? style.front : style.back;
+                    colour = albedo * float(0.15 + 0.85 * std::abs(facing));
+                    if (style.edges) {
+                        // Distance from the hit to each edge, in world units, against the size
+                        // of a pixel at that depth: the distance to the edge opposite vertex
+                        // i is its barycentric weight times that vertex's altitude.
+                        const Triangle& tri = scene.triangles[size_t(hit->triangle)];
+                        const double b[3] = {1.0 - hit->b1 - hit->b2, hit->b1, hit->b2};
+                        const double area2 =
+                            glm::length(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
+                        const double pixel = (ortho ? window : hit->t * window) / h;
+                        for (int i = 0; i < 3 && area2 > 0.0; ++i) {
+                            const double edge = glm::length(tri.p[(i + 2) % 3] - tri.p[(i + 1) % 3]);
+                            if (edge > 0.0 && b[i] * area2 / edge < 0.5 * pixel) {
+                                colour = style.edgeColour;
+                                break;
+                            }
+                        }
+                    }
+                }
+                image.setRgb(x, y, colour);
+            }
+    });
+    return image;
+}
+
+void saveObj(const TriMesh& mesh, const std::string& path) {
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot be written");
+    out.precision(17);
+    out << "# " << mesh.positions.size() << " vertices, " << mesh.triangles.size()
+        << " triangles\n";
+    for (const glm::dvec3& p : mesh.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const glm::ivec3& t : mesh.triangles)
+        out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+    if (!out) throw InputError(path + ": cannot be written");
+}
+
+} // namespace cg

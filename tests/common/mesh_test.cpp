@@ -1,0 +1,101 @@
+#include "cg/mesh.h"
+
+#include "cg/error.h"
+#include "cg/scene.h"
+#include "cg/testing.h"
+
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+namespace {
+
+// The square [-1, 1]^2 in z = 0, facing +z, as two triangles sharing the diagonal.
+cg::TriMesh square() {
+    cg::TriMesh m;
+    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+}
+
+cg::Camera lookingDownZ(double z) {
+    cg::Camera c;
+    c.position = {0, 0, z};
+    c.target = {0, 0, 0};
+    c.verticalFovDegrees = 90.0; // the view window at distance z spans [-z, z]
+    return c;
+}
+
+TEST(Mesh, ProblemsAreNamed) {
+    cg::TriMesh m = square();
+    EXPECT_EQ(cg::meshProblem(m), "");
+    m.triangles.push_back({0, 1, 4});
+    EXPECT_EQ(cg::meshProblem(m), "triangle 2 names vertex 4 of 4");
+    m = square();
+    m.positions[3].y = std::nan("");
+    EXPECT_EQ(cg::meshProblem(m), "vertex 3 is not a finite point");
+    EXPECT_THROW(cg::renderMesh(m, lookingDownZ(2)), cg::InputError);
+}
+
+TEST(Mesh, FrontBackBackgroundAndEdges) {
+    // From z = 2 with a 90-degree view the square covers the middle half of a 64 x 64 picture,
+    // facing the eye: the front albedo at full light, the background around it, and the shared
+    // diagonal, which runs through the centres of pixels (x, 63 - x), drawn as an edge.
+    cg::MeshPicture style;
+    style.width = style.height = 64;
+    // A light at the eye: 0.15 + 0.85 cos(angle between the ray and the normal) of the albedo.
+    const auto light = [](int x, int y) {
+        const glm::dvec3 ray(2.0 * (x + 0.5) / 64 - 1.0, 1.0 - 2.0 * (y + 0.5) / 64, -1.0);
+        return float(0.15 + 0.85 / glm::length(ray));
+    };
+    const cg::Image front = cg::renderMesh(square(), lookingDownZ(2), style);
+    EXPECT_NEAR(front.rgb(40, 40).x, style.front.x * light(40, 40), 1e-5); // in triangle 0
+    EXPECT_NEAR(front.rgb(24, 24).z, style.front.z * light(24, 24), 1e-5); // in triangle 1
+    EXPECT_EQ(front.rgb(2, 2), style.background);
+    int diagonal = 0;
+    for (int x = 18; x < 46; ++x) diagonal += front.rgb(x, 63 - x) == style.edgeColour;
+    EXPECT_EQ(diagonal, 28) << "of the 28 pixels on the diagonal, only these are drawn as edges";
+    EXPECT_NE(front.rgb(40, 30), style.edgeColour); // 7 pixels off the diagonal
+    // From behind: the back colour, so a flipped face or a hole is seen at once.
+    const cg::Image back = cg::renderMesh(square(), lookingDownZ(-2), style);
+    EXPECT_NEAR(back.rgb(24, 40).z, style.back.z * light(24, 40), 1e-5);
+    style.edges = false;
+    EXPECT_NEAR(cg::renderMesh(square(), lookingDownZ(2), style).rgb(40, 23).x,
+                style.front.x * light(40, 23), 1e-5);
+}
+
+TEST(Mesh, FramingSeesTheWholeMesh) {
+    // A long rectangle, framed from an oblique direction: nothing touches the border.
+    cg::TriMesh m = square();
+    for (auto& p : m.positions) p *= glm::dvec3(4.0, 1.0, 1.0);
+    cg::MeshPicture style;
+    style.width = style.height = 48;
+    style.edges = false;
+    const cg::Image img = cg::renderMesh(m, cg::frameMesh(m), style);
+    int covered = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const bool border = x == 0 || y == 0 || x == img.width - 1 || y == img.height - 1;
+            const bool hit = img.rgb(x, y) != style.background;
+            if (border) {
+                EXPECT_FALSE(hit) << "the framed mesh touches the border at " << x << "," << y;
+            }
+            covered += hit;
+        }
+    EXPECT_GT(covered, 48 * 48 / 10);
+}
+
+TEST(Mesh, ObjRoundTripsThroughTheLoader) {
+    const std::filesystem::path dir = cg::testing::artifactDir();
+    const std::string path = (dir / "square.obj").string();
+    cg::TriMesh m = square();
+    m.positions[2] = {1.0 / 3.0, 1e-300, 7e12};
+    cg::saveObj(m, path);
+    const std::vector<cg::Triangle> back = cg::loadObj(path);
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_EQ(back[0].p[2], m.positions[2]); // 17 digits: every double comes back exactly
+    EXPECT_EQ(back[1].p[2], m.positions[3]);
+    EXPECT_THROW(cg::saveObj(m, (dir / "no-such-folder" / "x.obj").string()), cg::InputError);
+}
+
+} // namespace
