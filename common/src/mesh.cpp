@@ -17,7 +17,8 @@ namespace cg {
 std::string meshProblem(const TriMesh& mesh) {
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
         const glm::dvec3& p = mesh.positions[i];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+        if (!finite)
             return "vertex " + std::to_string(i) + " is not a finite point";
     }
     const long n = long(mesh.positions.size());
