@@ -85,7 +85,7 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
 
     const int w = style.width, h = style.height;
     const double aspect = double(w) / h;
-    const glm::dmat4 toWorld = camera.cameraToWorld();
+    const glm::dmat4 fromCamera = camera.cameraToWorld();
     const bool ortho = camera.projection == Camera::Projection::Orthographic;
     const double window = camera.viewWindowHeight();
     Image image(w, h, 3);
@@ -97,11 +97,11 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
                 const double v = (1.0 - 2.0 * (y + 0.5) / h) * 0.5 * window;
                 glm::dvec3 origin, dir;
                 if (ortho) {
-                    origin = glm::dvec3(toWorld * glm::dvec4(u, v, 0.0, 1.0));
-                    dir = glm::dvec3(toWorld * glm::dvec4(0.0, 0.0, -1.0, 0.0));
+                    origin = glm::dvec3(fromCamera * glm::dvec4(u, v, 0.0, 1.0));
+                    dir = glm::dvec3(fromCamera * glm::dvec4(0.0, 0.0, -1.0, 0.0));
                 } else {
                     origin = camera.position;
-                    dir = glm::dvec3(toWorld * glm::dvec4(u, v, -1.0, 0.0));
+                    dir = glm::dvec3(fromCamera * glm::dvec4(u, v, -1.0, 0.0));
                 }
                 glm::vec3 colour = style.background;
                 const auto hit = rays.closestHit(origin, dir, camera.zNear);
