@@ -33,7 +33,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -Winvalid-pch -ffp-contract=off
 # back to a path from the root below), and the build directory is left out of the hash.
 find_program(CG_CCACHE ccache)
 if(CG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-    # The sloppiness lets ccache cache compiles that use the precompiled headers (CgLab.cmake).
+    # The sloppiness lets ccache cache compiles that use the precompiled header (CgLab.cmake).
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
         CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
         ${CG_CCACHE})

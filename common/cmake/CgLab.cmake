@@ -92,35 +92,27 @@ function(_cg_add_lab_library target nn files)
     target_link_libraries(${target} PUBLIC cg_gl)
 endfunction()
 
-# Precompiled headers, one for the drivers and one for the tests, each made once and reused by
-# every lab: they save about 1.4 s of parsing per driver (CLI11) and 1.2 s per test file
-# (GoogleTest). cg/paths.h (which every lab file gets) rides along in both. The anchors are
-# compiled with the same flags as the files that reuse them, or GCC would ignore the header
-# (and -Winvalid-pch would say so). Drivers and tests are compiled at -O1: their own code is
-# flags, set-up and checks (the code they run, the lab's, keeps -O2), and CLI11's code
+# A precompiled header for the lab code of the solutions and the mutants (compiled with the
+# same flags): the standard library, GLM and the framework headers a student file includes,
+# about a third of each of the ~100 compiles. Only the instructor's kit has them, so the header
+# is built only for them (EXCLUDE_FROM_ALL; REUSE_FROM makes it a dependency).
+# The drivers and the tests have none. A .gch records the absolute paths of the headers it read,
+# so each checkout makes its own, and every compile that uses it misses ccache in every other
+# checkout: the release, the Gradescope tree and the Classroom template that the meta-checks
+# build (tools/labs.py) recompiled all their drivers and tests, about 300 CPU-seconds for the
+# release alone. Without it they are ccache hits of the main build's compiles (CMakeLists.txt
+# sets CCACHE_BASEDIR), and the main build loses about 1.3 s per driver or test file while no
+# longer making two headers of 25-35 s each. Drivers and tests are compiled at -O1: their own
+# code is flags, set-up and checks (the code they run, the lab's, keeps -O2), and CLI11's code
 # generation at -O2 is most of a driver's compile time.
-add_library(cg_pch_driver OBJECT ${CMAKE_SOURCE_DIR}/common/src/pch_anchor.cpp)
-target_link_libraries(cg_pch_driver PRIVATE cg)
-target_compile_options(cg_pch_driver PRIVATE -O1)
-target_precompile_headers(cg_pch_driver PRIVATE <cg/paths.h> <CLI/CLI.hpp> <cg/cli.h>
-                          <cg/image.h> <glm/glm.hpp> <string> <vector> <iostream>)
-# A third for the lab code of the solutions and the mutants (compiled with the same flags):
-# the standard library, GLM and the framework headers a student file includes, about a third
-# of each of the ~90 compiles.
-add_library(cg_pch_lab OBJECT ${CMAKE_SOURCE_DIR}/common/src/pch_anchor.cpp)
+add_library(cg_pch_lab OBJECT EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/common/src/pch_anchor.cpp)
 target_link_libraries(cg_pch_lab PRIVATE cg)
 target_precompile_headers(cg_pch_lab PRIVATE <cg/paths.h> <cmath> <algorithm> <string> <vector>
                           <functional> <optional> <glm/glm.hpp> <cg/todo.h> <cg/scene.h>)
-add_library(cg_pch_test OBJECT ${CMAKE_SOURCE_DIR}/common/src/pch_anchor.cpp)
-target_link_libraries(cg_pch_test PRIVATE cg cg_test GTest::gtest)
-target_compile_options(cg_pch_test PRIVATE -O1)
-target_precompile_headers(cg_pch_test PRIVATE <cg/paths.h> <gtest/gtest.h> <cg/compare.h>
-                          <glm/glm.hpp> <string> <vector>)
-# The headers themselves are never taken from ccache: a .gch records the absolute paths of the
-# headers it read (for #pragma once), and ccache, told to ignore the source folder's path
-# (CMakeLists.txt), would hand a .gch made in another checkout to this one, whose headers
-# GCC then reads a second time ("redefinition of struct cg::CommonFlags").
-set_target_properties(cg_pch_driver cg_pch_lab cg_pch_test PROPERTIES CXX_COMPILER_LAUNCHER "")
+# The header itself is never taken from ccache: ccache, told to ignore the source folder's path
+# (CMakeLists.txt), would hand a .gch made in another checkout to this one, whose headers GCC
+# then reads a second time ("redefinition of struct cg::CommonFlags").
+set_target_properties(cg_pch_lab PROPERTIES CXX_COMPILER_LAUNCHER "")
 
 function(cg_add_lab id)
     cmake_parse_arguments(LAB "" "TITLE;HEADER;PICTURE;MUST_NOT_COMPILE;BENCHMARK"
@@ -164,8 +156,7 @@ function(cg_add_lab id)
     add_library(lab${nn}_driver OBJECT ${labdir}/main.cpp)
     target_include_directories(lab${nn}_driver PRIVATE ${labdir})
     target_compile_definitions(lab${nn}_driver PRIVATE ${lab_defs})
-    target_compile_options(lab${nn}_driver PRIVATE -O1)
-    target_precompile_headers(lab${nn}_driver REUSE_FROM cg_pch_driver)
+    target_compile_options(lab${nn}_driver PRIVATE -O1 -include cg/paths.h)
     target_link_libraries(lab${nn}_driver PRIVATE cg ${LAB_LIBS} ${LAB_DRIVER_LIBS})
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_DRIVER_LIBS "${LAB_DRIVER_LIBS}")
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_LIBS "${LAB_LIBS}")
@@ -180,7 +171,7 @@ function(cg_add_lab id)
                                "CG_LAB_HIDDEN_REF_DIR=::cg::kitPath(\"tests/${id}/hidden/ref\")")
     # -O1: the tests' own code is checks and set-up; the code under test keeps its -O2.
     target_compile_options(lab${nn}_testobj PRIVATE -O1)
-    target_precompile_headers(lab${nn}_testobj REUSE_FROM cg_pch_test)
+    target_compile_options(lab${nn}_testobj PRIVATE -include cg/paths.h)
 
     # The lab's image thresholds live in its rubric, read by the tests and by `tools/labs compare`.
     set(rubric ${testdir}/rubric.json)
