@@ -1,7 +1,8 @@
 # The framework: library `cg`, one header per module under include/cg/.
 add_library(cg STATIC
     src/camera.cpp src/canvas.cpp src/cli.cpp src/paths.cpp src/compare.cpp src/image.cpp src/parallel.cpp src/plot.cpp
-    src/point_editor.cpp src/points_file.cpp src/progress.cpp src/rng.cpp src/scene.cpp src/stats.cpp src/estimate_check.cpp src/timing.cpp src/task_survey.cpp)
+    src/point_editor.cpp src/points_file.cpp src/progress.cpp src/rng.cpp src/scene.cpp src/stats.cpp src/estimate_check.cpp src/timing.cpp src/task_survey.cpp
+    src/signal.cpp)
 target_include_directories(cg PUBLIC include)
 target_include_directories(cg SYSTEM PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(cg PUBLIC glm::glm CLI11::CLI11
@@ -36,6 +37,11 @@ target_link_libraries(cg_raytrace PUBLIC cg PRIVATE embree)
 # OBJ output, for the modelling labs.
 add_library(cg_mesh STATIC src/mesh.cpp)
 target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace)
+
+# Border-mode indexing (cg/border.h), a library of its own: the labs after 18 link it; lab 18,
+# whose students write it (Task 18.1), links it into its tests only (TEST_LIBS), as a reference.
+add_library(cg_border STATIC src/border.cpp)
+target_link_libraries(cg_border PUBLIC cg)
 
 # OpenGL for the shader labs (cg/gl.h): a headless context through EGL (Mesa's surfaceless
 # platform: no display, no GPU), render targets, shader programs, meshes; GL and EGL functions
