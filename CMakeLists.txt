@@ -191,6 +191,21 @@ cg_add_lab(17-compositing
     WINDOW_TEST linear_vs_encoded.png
     PICTURE operators.png)
 
+# Lab 18's tests hold the student's DFT against FFTW's and the border modes against the
+# framework's (cg_border), and its benchmark races the DFT against FFTW: TEST_LIBS, so that a
+# student file calling either does not link.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/18-sampling)
+    pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+    cg_add_lab(18-sampling
+        TITLE   "Sampling and signal processing: convolution, border modes, the DFT, reconstruction, aliasing"
+        HEADER  sampling.h
+        STUDENT sampling.cpp
+        GIVEN   study.cpp
+        TEST_LIBS PkgConfig::FFTW3 cg_border
+        BENCHMARK benchmark.cpp
+        PICTURE zoneplate.png)
+endif()
+
 cg_add_lab(22-splines
     TITLE   "Spline curves: Hermite, Bezier, Catmull-Rom and its parameterizations, B-splines, subdivision"
     HEADER  splines.h

@@ -9,6 +9,7 @@
 # Optional, for labs that need them:
 #       MUST_NOT_COMPILE must-not-compile  # tests/<id>/<dir>/*.cpp: snippets the header must reject
 #       BENCHMARK benchmark.cpp            # labs/<id>/<file>: a Google Benchmark of the lab's code
+#                                          # (linked with TEST_LIBS too: its baseline)
 #       GIVEN renderer.cpp                 # labs/<id>/<files>: given code besides the driver that
 #                                          # calls the student's functions (compiled once)
 #       DRIVER_LIBS cg_viewer              # more libraries for the driver (cg_viewer: --window)
@@ -363,8 +364,10 @@ function(_cg_lab_benchmark id nn suffix flavour files source)
     target_compile_definitions(lab${nn}${suffix}_benchmark PRIVATE
                                "CG_LAB_DATA_DIR=::cg::kitPath(\"labs/${id}/data\")")
     target_compile_options(lab${nn}${suffix}_benchmark PRIVATE -include cg/paths.h)
+    # A benchmark races the lab's code against its reference library: it links TEST_LIBS too.
+    get_property(test_libs GLOBAL PROPERTY CG_LAB_${nn}_TEST_LIBS)
     target_link_libraries(lab${nn}${suffix}_benchmark PRIVATE lab${nn}${suffix}_benchlib cg
-                          benchmark::benchmark)
+                          benchmark::benchmark ${test_libs})
     if(NOT flavour STREQUAL "solution")
         # The starter's benchmark is built when asked for (tools/labs build ...): until the
         # tasks are written it has nothing to measure, and link-time optimization is slow.
