@@ -28,8 +28,8 @@ void BM_StudentDft(benchmark::State& state) {
     }
     state.counters["n"] = double(state.range(0));
 }
-BENCHMARK(BM_StudentDft)->Arg(256)->Arg(4096)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StudentDft)->Arg(65536)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudentDft)->Arg(256)->Arg(4096)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StudentDft)->Arg(65536)->Iterations(1)->Unit(benchmark::kMicrosecond);
 
 // FFTW's plan is made once (FFTW_MEASURE: it times a few algorithms first), outside the loop,
 // as a program that transforms many signals of one size would.
@@ -50,7 +50,7 @@ void BM_Fftw(benchmark::State& state) {
     fftw_free(out);
     state.counters["n"] = double(n);
 }
-BENCHMARK(BM_Fftw)->Arg(256)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fftw)->Arg(256)->Arg(4096)->Arg(65536)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 

@@ -202,19 +202,21 @@ int main(int argc, char** argv) {
             if (!flags.quiet) std::printf("wrote %s\n", (out / p.name).c_str());
         }
         tasks.attempt("the aliasing of each zone plate", [&] {
+            std::vector<PlatePanel> panels = platePanels();
+            panels.push_back({"prefiltered.png", chosen.filter, scale, supersamples});
+            std::vector<cg::AliasingMeasure> measures; // all measured before any is printed
+            for (const PlatePanel& p : panels)
+                measures.push_back(cg::measureAliasing(samplePlate(plate, p), plate));
             std::printf("the zone plate, %d x %d, 1 cycle per pixel at the edges (aliased: energy "
                         "beyond the Nyquist radius, point sampling = 1; passband: energy kept "
                         "below half Nyquist, 1 is all):\n",
                         size, size);
-            std::vector<PlatePanel> panels = platePanels();
-            panels.push_back({"prefiltered.png", chosen.filter, scale, supersamples});
-            for (const PlatePanel& p : panels) {
-                const cg::AliasingMeasure m = cg::measureAliasing(samplePlate(plate, p), plate);
+            for (size_t i = 0; i < panels.size(); ++i)
                 std::printf("  %-20s %-9s scale %-5g %2d x %-2d supersamples: aliased %.4f, "
                             "passband %.4f\n",
-                            p.what, cg::Kernel{p.filter}.name(), p.scale, p.supersamples,
-                            p.supersamples, m.aliased, m.passband);
-            }
+                            panels[i].what, cg::Kernel{panels[i].filter}.name(), panels[i].scale,
+                            panels[i].supersamples, panels[i].supersamples, measures[i].aliased,
+                            measures[i].passband);
         });
         tasks.attempt("the box's spectrum", printBoxSpectrum);
         tasks.attempt("the signal's spectrum",

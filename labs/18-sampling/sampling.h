@@ -72,7 +72,9 @@ cg::Grid filterSeparable(const cg::Grid& image, const Taps& horizontal, const Ta
 
 // Task 18.5 (§18.10-18.11, §18.16): the DFT, X[k] = sum_j x[j] e^(-2 pi i j k / n), k = 0 ...
 // n - 1, by the sum itself (n^2 terms), and its inverse x[j] = (1/n) sum_k X[k] e^(+2 pi i j k /
-// n). Throws cg::InputError for an empty input.
+// n). e^(2 pi i j k / n) depends on j k mod n alone: reduce it before forming the angle, or the
+// cosine and sine of angles up to 2 pi n lose about log2(n) bits (the tests allow 1e-11 at n =
+// 4096, where the plain angle is off by 1.6e-10). Throws cg::InputError for an empty input.
 Spectrum dft(const Spectrum& x);
 Spectrum inverseDft(const Spectrum& X);
 

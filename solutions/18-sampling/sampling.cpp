@@ -135,15 +135,23 @@ cg::Grid filterSeparable(const cg::Grid& image, const Taps& horizontal, const Ta
 Spectrum dft(const Spectrum& x) {
     if (x.empty()) throw cg::InputError("dft: no samples");
     const size_t n = x.size();
+    // The n twiddles e^(-2 pi i m / n), once. Term (j, k) takes m = j k mod n, advanced by k a
+    // step (exact in integers): every angle stays in [0, 2 pi), where cos and sin are good to an
+    // ulp (2 pi j k / n itself, near 2 pi n, would carry about n ulps of 2 pi), and each of the
+    // n^2 terms costs a complex multiply-add, not a cosine and a sine.
+    Spectrum twiddle(n);
+    for (size_t m = 0; m < n; ++m) {
+        const double angle = -2 * std::numbers::pi * double(m) / double(n);
+        twiddle[m] = Complex(std::cos(angle), std::sin(angle));
+    }
     Spectrum X(n);
     for (size_t k = 0; k < n; ++k) {
         Complex sum = 0;
+        size_t m = 0; // j k mod n
         for (size_t j = 0; j < n; ++j) {
-            // j k reduced mod n first (exact in integers) keeps the angle in [0, 2 pi), where
-            // cos and sin are accurate to an ulp; 2 pi j k / n itself, near 2 pi n, would carry
-            // an error of about n ulps of 2 pi.
-            const double angle = -2 * std::numbers::pi * double((j * k) % n) / double(n);
-            sum += x[j] * Complex(std::cos(angle), std::sin(angle));
+            sum += x[j] * twiddle[m];
+            m += k;
+            if (m >= n) m -= n;
         }
         X[k] = sum;
     }

@@ -156,15 +156,16 @@ TEST(Extremes, Task5_JustPastNyquistAliases) {
     EXPECT_NEAR(std::abs(X[size_t(n / 2 - 3)]), n / 2.0, 1e-11);
 }
 
-// Guards against: twiddle angles computed as 2 pi j k / n with j k near n^2, which lose about
-// log2(n) bits. At n = 4096 against FFTW, within 2e-11 (the reduced angle: 1.5e-13 measured;
-// the unreduced one about 3e-12).
+// Guards against: twiddle angles computed as 2 pi j k / n with j k up to n^2, whose cosine and
+// sine carry an error of about j k / n ulps of 2 pi. At n = 4096 against FFTW within 1e-11: j k
+// reduced mod n first, 6.6e-13 (measured); the plain angle, 1.6e-10.
 TEST(Extremes, Task5_LargeTransform) {
     const int n = 4096;
     const Spectrum x = randomComplex(n, 1899);
     const double d = largestDifference(dft(x), fftwForward(x));
-    EXPECT_LE(d, 2e-11) << "n = 4096: off FFTW by " << d
-                        << "; reduce j k mod n before the angle (§18.10)";
+    EXPECT_LE(d, 1e-11) << "n = 4096: off FFTW by " << d
+                        << "; reduce j k mod n before forming the angle 2 pi (j k mod n) / n, so "
+                           "that cos and sin see an angle below 2 pi (§18.10)";
 }
 
 // ---------------------------------------------------------------- Task 18.6

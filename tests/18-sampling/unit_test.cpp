@@ -233,15 +233,16 @@ TEST(Unit, Task4_SeparableMatchesDirect) {
 // ---------------------------------------------------------------- Task 18.5
 
 // Against FFTW's forward transform (unscaled, e^-) on random complex signals of sizes prime,
-// even, odd and a power of 2. The tolerance, 1e-13 n^(1/2) max|x|, is a few times the rounding of
-// an n-term sum of products of unit size (measured: the solution is within 1.5e-14 at n = 256).
+// even, odd and a power of 2. The tolerance, 2e-13 n for entries of size 1, admits the plain
+// angle 2 pi j k / n (measured: 1.9e-12 at n = 256) as well as the reduced one (2.3e-14); a
+// wrong sign or scale is off by about 1.
 TEST(Unit, Task5_MatchesFFTW) {
     for (int n : {2, 3, 5, 8, 12, 31, 64, 100, 256}) {
         const Spectrum x = randomComplex(n, 1850 + n);
         const Spectrum got = dft(x), want = fftwForward(x);
         ASSERT_EQ(got.size(), want.size()) << "n = " << n;
         size_t at = 0;
-        const double d = largestDifference(got, want, &at), tol = 1e-13 * std::sqrt(double(n));
+        const double d = largestDifference(got, want, &at), tol = 2e-13 * n;
         if (d <= tol) continue;
         Spectrum conj(want.size()), scaled(want.size());
         for (size_t k = 0; k < want.size(); ++k)
@@ -258,15 +259,16 @@ TEST(Unit, Task5_MatchesFFTW) {
     }
 }
 
-// The inverse against FFTW's backward transform divided by n, and the round trip.
+// The inverse against FFTW's backward transform divided by n, and the round trip (tolerance as
+// above).
 TEST(Unit, Task5_InverseMatchesFFTW) {
     for (int n : {3, 16, 45}) {
         const Spectrum X = randomComplex(n, 1860 + n);
         const double d = largestDifference(inverseDft(X), fftwInverse(X));
-        EXPECT_LE(d, 1e-13 * std::sqrt(double(n)))
-            << "n = " << n << ": x[j] = (1/n) sum_k X[k] e^(+2 pi i j k / n) (§18.16)";
+        EXPECT_LE(d, 2e-13 * n) << "n = " << n
+                                << ": x[j] = (1/n) sum_k X[k] e^(+2 pi i j k / n) (§18.16)";
         const Spectrum x = randomComplex(n, 1870 + n);
-        EXPECT_LE(largestDifference(inverseDft(dft(x)), x), 1e-13 * std::sqrt(double(n)))
+        EXPECT_LE(largestDifference(inverseDft(dft(x)), x), 2e-13 * n)
             << "n = " << n << ": the inverse of the DFT gives the signal back (§18.16)";
     }
 }
