@@ -42,8 +42,9 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
         aliased.push_back(a.aliased);
         ms.push_back(seconds * 1e3);
         if (!quiet)
-            std::printf("  %-9s %6.2f %5zu %10.4f %10.4f %10.2f\n", cg::Kernel{f}.name(), scale,
-                        taps, a.aliased, a.passband, seconds * 1e3);
+            std::printf("  %-9s %6.2f %5zu %10.2g %10.4f %10.2f\n",
+                        m == 1 ? "point" : cg::Kernel{f}.name(), scale, taps, a.aliased, a.passband,
+                        seconds * 1e3);
     };
     std::vector<double> px, pa, pm;
     run(cg::Filter::Box, 1.0, 1, px, pa, pm); // point sampling: the baseline
@@ -57,6 +58,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
     width.add("point sampling", {scales.front(), scales.back()}, {pa[0], pa[0]}, true).colour =
         glm::vec3(0.5f);
     width.setLegendCorner(cg::Corner::BottomLeft);
+    width.setYDecades({-8, 1}); // room above point sampling's line at 1
     time.setLegendCorner(cg::Corner::TopRight);
     csv.save((out / "study.csv").string());
     width.savePng((out / "study.png").string(), 800, 560);

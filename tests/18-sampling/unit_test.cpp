@@ -400,8 +400,8 @@ TEST(Unit, Task7_BoxAveragesThePixel) {
 }
 
 // The zone plate of the headline picture: with no prefilter it aliases fully (the measure is
-// about 1); through the gaussian at scale 1 and 5 x 5 supersamples the aliasing falls below 0.1
-// (measured 0.049) while the passband keeps more than half its energy (measured 0.63).
+// about 1: measured 0.9987); through the gaussian at scale 1 and 5 x 5 supersamples it falls
+// below 0.05 (measured 0.0080) while the passband keeps more than half its energy (measured 0.76).
 TEST(Unit, Task7_PrefilterRemovesAliasing) {
     const cg::ZonePlate plate{64, 1.0};
     const cg::AliasingMeasure point = cg::measureAliasing(
@@ -409,7 +409,7 @@ TEST(Unit, Task7_PrefilterRemovesAliasing) {
     const cg::AliasingMeasure gauss = cg::measureAliasing(
         prefilterAndSample(plate, 64, 64, cg::Kernel{cg::Filter::Gaussian}, 1, 5), plate);
     EXPECT_GT(point.aliased, 0.8) << "point sampling should keep the aliased rings (§18.20)";
-    EXPECT_LT(gauss.aliased, 0.1)
+    EXPECT_LT(gauss.aliased, 0.05)
         << "through the gaussian the aliasing is " << gauss.aliased
         << (std::fabs(gauss.aliased - point.aliased) < 0.05
                 ? ": the same as point sampling: no prefilter was applied; filter the fine grid "
