@@ -203,6 +203,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/18-sampling)
         GIVEN   study.cpp
         TEST_LIBS PkgConfig::FFTW3 cg_border
         BENCHMARK benchmark.cpp
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST zoneplate.png --size 64
         PICTURE zoneplate.png)
 endif()
 

@@ -8,13 +8,16 @@
 //   tools/labs run 18-sampling                    out/18-sampling/*.png: four pictures
 //   tools/labs run 18-sampling -- --filter mitchell --scale 1.5 --supersamples 7
 //   tools/labs run 18-sampling -- --signal labs/18-sampling/data/signal.txt
+//   tools/labs run 18-sampling -- --window --size 384   zoneplate.png in a window
 //   tools/labs run 18-sampling -- --study         also study.csv, study.png, study_time.png
 // clang-format on
 //
 // Signal files: one sample a line (a finite number), '#' starts a comment, 1 to 4096 samples.
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/parallel.h"
 #include "cg/task_survey.h"
+#include "cg/viewer.h"
 #include "pictures.h"
 #include "sampling.h"
 #include "study.h"
@@ -147,7 +150,7 @@ void printSpectrum(const std::string& path, const Signal& s, const fs::path& out
 int main(int argc, char** argv) {
     CLI::App app("Sampling, convolution, the DFT and aliasing (book chapter 18)", "18-sampling");
     cg::CommonFlags flags;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kStudy | cg::kQuiet);
+    cg::addCommonFlags(app, flags, cg::kOut | cg::kWindow | cg::kStudy | cg::kQuiet);
     std::string signalFile = std::string(CG_LAB_DATA_DIR) + "/signal.txt";
     std::string filterName = "mitchell";
     double scale = 1.0;
@@ -194,6 +197,19 @@ int main(int argc, char** argv) {
         };
         for (Picture& p : pictures) // everything is made before anything is written
             tasks.attempt(p.name, [&] { p.grid = p.make(); });
+        const std::optional<cg::Grid>& plates = pictures[2].grid;
+        if (flags.window && plates) {
+            const cg::Image shown = cg::toImage(*plates);
+            cg::showWhileRendering(
+                "18-sampling: the zone plate point-sampled, then through the "
+                "box, gaussian and lanczos3 prefilters",
+                shown.width, shown.height, [&](cg::ViewerSink& sink) {
+                    sink.setTileCount(1);
+                    sink.tileDone(shown, cg::Tile{0, 0, shown.width, shown.height});
+                });
+        } else if (flags.window) {
+            tasks.skip("the window", {"18.1", "18.2", "18.3", "18.4", "18.7"});
+        }
         const fs::path out(flags.out);
         fs::create_directories(out);
         for (const Picture& p : pictures) {
