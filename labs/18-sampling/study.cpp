@@ -21,7 +21,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
                          "filter scale (pixels)", "aliased energy (point sampling = 1)");
     cg::LogLogPlot time("The price of less aliasing: time against aliasing",
                         "aliased energy (point sampling = 1)",
-                        "milliseconds (median of 3 runs, 5 x 5 supersamples)");
+                        "milliseconds (median of 5 runs, 5 x 5 supersamples)");
     if (!quiet)
         std::printf("\nthe study: a %d x %d zone plate (1 cycle per pixel at the edges) through "
                     "each prefilter, %d x %d supersamples:\n  %-9s %6s %5s %10s %10s %10s\n",
@@ -30,7 +30,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
     const auto run = [&](cg::Filter f, double scale, int m, std::vector<double>& xs,
                          std::vector<double>& aliased, std::vector<double>& ms) {
         cg::Grid g;
-        const double seconds = cg::medianSeconds(3, [&] {
+        const double seconds = cg::medianSeconds(5, [&] {
             g = prefilterAndSample(plate, plate.size, plate.size, cg::Kernel{f}, scale, m);
         });
         const cg::AliasingMeasure a = cg::measureAliasing(g, plate);
