@@ -33,7 +33,8 @@ TEST(Extremes, Task2_SupportWiderThanTheSignal) {
     for (Border b : cg::kBorders) {
         const double d = largestDifference(convolve(f, h, b), referenceConvolve(f, h, b));
         EXPECT_LE(d, 1e-14) << cg::borderName(b) << ": a kernel of 15 taps on 3 samples reads "
-                            << "up to 8 samples past each end; extend every index (§18.3)";
+                            << "up to 8 samples past each end; extend every index (§18.3); if "
+                               "Unit.Task2_* fail too, fix those first";
     }
 }
 
