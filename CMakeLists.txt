@@ -199,6 +199,27 @@ cg_add_lab(22-splines
     WINDOW_TEST parameterizations.png
     PICTURE parameterizations.png)
 
+# Lab 24's tests hold the student's marching cubes against OpenVDB's volumeToMesh on the same
+# grid (TEST_LIBS: the student's file cannot call it). OpenVDB's own FindOpenVDB.cmake asks for
+# Boost.Iostreams, which volumeToMesh does not need: the library, its headers and Imath (its
+# half type) are found directly instead.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/24-implicits)
+    find_path(CG_OPENVDB_INCLUDE_DIR openvdb/tools/VolumeToMesh.h REQUIRED)
+    find_library(CG_OPENVDB_LIBRARY openvdb REQUIRED)
+    find_package(Imath CONFIG REQUIRED)
+    add_library(cg_openvdb INTERFACE)
+    target_include_directories(cg_openvdb SYSTEM INTERFACE ${CG_OPENVDB_INCLUDE_DIR})
+    target_link_libraries(cg_openvdb INTERFACE ${CG_OPENVDB_LIBRARY} Imath::Imath TBB::tbb)
+    cg_add_lab(24-implicits
+        TITLE   "Implicit surfaces: marching squares and cubes, blobby sums, sphere tracing"
+        HEADER  implicits.h
+        STUDENT implicits.cpp
+        GIVEN   grid.cpp scene.cpp pictures.cpp
+        LIBS    cg_mesh
+        TEST_LIBS cg_openvdb
+        PICTURE traced.png)
+endif()
+
 cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h
