@@ -2,6 +2,7 @@
 #include "scene.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -61,14 +62,9 @@ namespace {
 
 // One number of a line, finite.
 double number(const std::string& word, const std::string& file, int line) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(word, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != word.size() || word.empty())
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end); // 1e999 reads as infinity, not an error
+    if (word.empty() || end != word.c_str() + word.size())
         throw cg::InputError(file, line, "'" + word + "' is not a number");
     if (!std::isfinite(v)) throw cg::InputError(file, line, "'" + word + "' is not a finite number");
     return v;

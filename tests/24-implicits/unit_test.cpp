@@ -331,11 +331,13 @@ TEST(Unit, Task5_NeverOvershootsByMoreThanTheMinStep) {
             const double exact = sphereHit(ray, kOff, radius);
             ASSERT_TRUE(std::isfinite(exact));
             const March m = sphereTrace(f, ray, o);
-            ASSERT_TRUE(m.crossed) << name << ": the ray hits the sphere at t = " << exact;
+            ASSERT_TRUE(m.crossed) << name << ": the ray hits the sphere at t = " << exact
+                                   << ", but the march missed it: a step longer than f / L (no "
+                                   << "Lipschitz factor) jumps over the surface (§24.9)";
             EXPECT_TRUE(m.tBefore < exact && exact <= m.tAfter && m.tAfter - exact <= o.minStep)
                 << name << ", L = " << L << ": the march ended with [" << m.tBefore << ", "
                 << m.tAfter << "] but the surface is at " << exact << ". Overshooting by more "
-                << "than minStep: the step must be f / L, the Lipschitz factor (§24.9)";
+                << "than minStep: the step must be f / L, with the Lipschitz factor (§24.9)";
         }
     }
 }
