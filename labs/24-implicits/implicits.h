@@ -127,10 +127,10 @@ std::vector<Segment2> marchingSquares(const Grid2& grid);
 
 // A cell of a Grid3: corner c (0 ... 7) sits at offset (c & 1, (c >> 1) & 1, (c >> 2) & 1) from
 // the cell's lowest lattice point. Each face lists its four corners counter-clockwise as seen
-// from the cell's centre (looking out through the face), so squareSegments' segments on it,
-// chained face to face, run around each piece of surface with the outside on the viewer's...
-// in short: chained loops, fanned as (p0, p_k, p_k+1), face outwards. Faces: x = 0, x = 1,
-// y = 0, y = 1, z = 0, z = 1.
+// from the cell's centre, looking out through the face; face edge m joins its corners m and
+// m + 1 (mod 4), as in a cell of marching squares. With this order the faces' segments (inside
+// on their left, seen from the centre) chain into loops whose fans (p_0, p_k, p_{k+1}) face
+// outwards. Faces: x = 0, x = 1, y = 0, y = 1, z = 0, z = 1.
 constexpr std::array<std::array<int, 4>, 6> kCellFaces = {{
     {0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5},
 }};
