@@ -13,8 +13,8 @@ std::string cellsProblem(std::initializer_list<int> cells, double spacing, std::
                          std::size_t expected, bool finiteValues) {
     for (int n : cells)
         if (n < 1 || n > kMaxCells)
-            return "a grid needs 1 to " + std::to_string(kMaxCells) + " cells along each axis, not " +
-                   std::to_string(n);
+            return "a grid needs 1 to " + std::to_string(kMaxCells) +
+                   " cells along each axis, not " + std::to_string(n);
     if (!(spacing > 0) || !std::isfinite(spacing))
         return "the grid's spacing must be a finite number > 0";
     if (values != expected)
@@ -39,10 +39,10 @@ std::string gridProblem(const Grid2& g) {
 }
 
 std::string gridProblem(const Grid3& g) {
-    const std::size_t expected = g.nx < 1 || g.ny < 1 || g.nz < 1
-                                     ? 0
-                                     : std::size_t(g.nx + 1) * std::size_t(g.ny + 1) *
-                                           std::size_t(g.nz + 1);
+    const std::size_t expected =
+        g.nx < 1 || g.ny < 1 || g.nz < 1
+            ? 0
+            : std::size_t(g.nx + 1) * std::size_t(g.ny + 1) * std::size_t(g.nz + 1);
     return cellsProblem({g.nx, g.ny, g.nz}, g.spacing, g.values.size(), expected,
                         allFinite(g.values));
 }

@@ -132,7 +132,12 @@ std::vector<Segment2> marchingSquares(const Grid2& grid);
 // on their left, seen from the centre) chain into loops whose fans (p_0, p_k, p_{k+1}) face
 // outwards. Faces: x = 0, x = 1, y = 0, y = 1, z = 0, z = 1.
 constexpr std::array<std::array<int, 4>, 6> kCellFaces = {{
-    {0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5},
+    {0, 2, 6, 4},
+    {1, 5, 7, 3},
+    {0, 4, 5, 1},
+    {2, 3, 7, 6},
+    {0, 1, 3, 2},
+    {4, 6, 7, 5},
 }};
 
 // Task 24.2 (§24.6, §24.6.1): the mesh of f = 0 by marching cubes. Per cell: for each face, the
@@ -191,7 +196,7 @@ struct Ray {
 };
 
 struct TraceOptions {
-    double lipschitz = 1; // L: |f(p) - f(q)| <= L |p - q| everywhere along the ray
+    double lipschitz = 1;  // L: |f(p) - f(q)| <= L |p - q| everywhere along the ray
     double minStep = 1e-4; // the shortest step: features thinner than this may be stepped over
     double tMax = 100;     // give up past this distance
     int maxSteps = 10000;  // and after this many steps
@@ -216,8 +221,7 @@ March sphereTrace(const Field3& f, const Ray& ray, const TraceOptions& options);
 // f < 0 at the high end, halve until the bracket is no wider than `tolerance` (or can shrink no
 // more in double), and return its midpoint. Throws cg::InputError unless tBefore <= tAfter and
 // tolerance > 0.
-double refineRoot(const Field3& f, const Ray& ray, double tBefore, double tAfter,
-                  double tolerance);
+double refineRoot(const Field3& f, const Ray& ray, double tBefore, double tAfter, double tolerance);
 
 // A ray's hit: the march and its refinement together (given).
 struct Hit {

@@ -64,7 +64,8 @@ cg::TaskSurvey surveyTasks() {
 // Marching cubes on the torus R = 1, r = 0.4 (area 4 pi^2 R r, volume 2 pi^2 R r^2): the
 // relative errors and the median time of sampling plus marching, resolution by resolution.
 void meshStudy(const fs::path& out, bool quiet) {
-    const double R = 1, r = 0.4, area = 4 * M_PI * M_PI * R * r, volume = 2 * M_PI * M_PI * R * r * r;
+    const double R = 1, r = 0.4, area = 4 * M_PI * M_PI * R * r,
+                 volume = 2 * M_PI * M_PI * R * r * r;
     const Field3 torus = [&](Vec3 p) { return torusField(p, Vec3(0.0), R, r); };
     cg::CsvTable csv({"cells", "spacing", "triangles", "area_error", "volume_error", "seconds"});
     std::vector<double> times, areaErrors, volumeErrors;
@@ -79,7 +80,8 @@ void meshStudy(const fs::path& out, bool quiet) {
         const double seconds = cg::medianSeconds(n <= 64 ? 5 : 3, [&] {
             mesh = marchingCubes(sampleGrid(torus, lo, spacing, n, n, nz));
         });
-        const double ea = std::fabs(meshArea(mesh) / area - 1), ev = std::fabs(meshVolume(mesh) / volume - 1);
+        const double ea = std::fabs(meshArea(mesh) / area - 1),
+                     ev = std::fabs(meshVolume(mesh) / volume - 1);
         csv.addRow({std::to_string(n), cg::CsvTable::number(spacing),
                     std::to_string(mesh.triangles.size()), cg::CsvTable::number(ea),
                     cg::CsvTable::number(ev), cg::CsvTable::number(seconds)});
@@ -87,8 +89,8 @@ void meshStudy(const fs::path& out, bool quiet) {
         areaErrors.push_back(ea);
         volumeErrors.push_back(ev);
         if (!quiet)
-            std::printf("%6d %9.4f %10zu %11.2e %11.2e %10.3f\n", n, spacing,
-                        mesh.triangles.size(), ea, ev, seconds * 1e3);
+            std::printf("%6d %9.4f %10zu %11.2e %11.2e %10.3f\n", n, spacing, mesh.triangles.size(),
+                        ea, ev, seconds * 1e3);
     }
     cg::LogLogPlot plot("Marching cubes on a torus: error against time", "seconds (median)",
                         "relative error");
@@ -135,9 +137,8 @@ void traceStudy(const fs::path& out, bool quiet) {
                 const double exact = -b - std::sqrt(disc);
                 // Bisection halves the bracket until it is no wider than kRootTolerance.
                 const double width = m.tAfter - m.tBefore;
-                const int n = width > kRootTolerance
-                                  ? int(std::ceil(std::log2(width / kRootTolerance)))
-                                  : 0;
+                const int n =
+                    width > kRootTolerance ? int(std::ceil(std::log2(width / kRootTolerance))) : 0;
                 const double t = refineRoot(f, ray, m.tBefore, m.tAfter, kRootTolerance);
                 worstMarch = std::max(worstMarch, std::fabs(m.tAfter - exact));
                 worstRefined = std::max(worstRefined, std::fabs(t - exact));

@@ -37,8 +37,10 @@ cg::Canvas contourPicture(const Scene& scene, int cells) {
     const float margin = 5, mmPerUnit = float(90.0 / (std::max(nx, ny) * spacing));
     cg::Canvas c(float(2 * margin + nx * spacing * mmPerUnit),
                  float(2 * margin + ny * spacing * mmPerUnit));
-    auto paper = [&](Vec2 p) { return glm::vec2(margin + float(p.x - lo.x) * mmPerUnit,
-                                                margin + float(p.y - lo.y) * mmPerUnit); };
+    auto paper = [&](Vec2 p) {
+        return glm::vec2(margin + float(p.x - lo.x) * mmPerUnit,
+                         margin + float(p.y - lo.y) * mmPerUnit);
+    };
     const glm::vec3 grey(0.8f), blue(0.25f, 0.35f, 0.8f);
     for (int i = 0; i <= nx; ++i)
         c.segment(paper(grid.point(i, 0)), paper(grid.point(i, ny)), grey, 0.15f);

@@ -27,8 +27,9 @@ constexpr float kContourPixelsPerMm = 2.5f;
 cg::Image meshPicture(const cg::TriMesh& mesh, const Scene& scene, int width, int height);
 
 // The sphere-traced surface: one ray per pixel by traceSurface with the scene's Lipschitz
-// bound, through the bounds box only, shaded by surfaceNormal (Task 24.4) with a light at the eye, max(0, n . -d), in the
-// mesh picture's colours: the front orange, a normal facing away from the eye blue.
+// bound, through the bounds box only, shaded by surfaceNormal (Task 24.4) with a light at the eye,
+// max(0, n . -d), in the mesh picture's colours: the front orange, a normal facing away from the
+// eye blue.
 struct Traced {
     cg::Image image;
     double meanSteps = 0; // per ray

@@ -2,8 +2,8 @@
 #include "scene.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -34,10 +34,17 @@ double Scene::operator()(Vec3 p) const {
         any = true;
     };
     if (!blobs.empty()) join(blobbyField(blobs, threshold, p));
-    for (const Primitive& s : primitives) switch (s.kind) {
-        case Primitive::Kind::Sphere: join(sphereField(p, s.centre, s.size.x)); break;
-        case Primitive::Kind::Torus: join(torusField(p, s.centre, s.size.x, s.size.y)); break;
-        case Primitive::Kind::Ellipsoid: join(ellipsoidField(p, s.centre, s.size)); break;
+    for (const Primitive& s : primitives)
+        switch (s.kind) {
+        case Primitive::Kind::Sphere:
+            join(sphereField(p, s.centre, s.size.x));
+            break;
+        case Primitive::Kind::Torus:
+            join(torusField(p, s.centre, s.size.x, s.size.y));
+            break;
+        case Primitive::Kind::Ellipsoid:
+            join(ellipsoidField(p, s.centre, s.size));
+            break;
         }
     return f;
 }
@@ -66,7 +73,8 @@ double number(const std::string& word, const std::string& file, int line) {
     const double v = std::strtod(word.c_str(), &end); // 1e999 reads as infinity, not an error
     if (word.empty() || end != word.c_str() + word.size())
         throw cg::InputError(file, line, "'" + word + "' is not a number");
-    if (!std::isfinite(v)) throw cg::InputError(file, line, "'" + word + "' is not a finite number");
+    if (!std::isfinite(v))
+        throw cg::InputError(file, line, "'" + word + "' is not a finite number");
     return v;
 }
 
@@ -75,7 +83,7 @@ double number(const std::string& word, const std::string& file, int line) {
 Scene parseScene(const std::string& text, const std::string& file) {
     // How many numbers each keyword takes.
     const std::map<std::string, std::size_t> arity = {
-        {"bounds", 6}, {"threshold", 1}, {"blob", 5},      {"sphere", 4},
+        {"bounds", 6}, {"threshold", 1}, {"blob", 5},   {"sphere", 4},
         {"torus", 5},  {"ellipsoid", 6}, {"smooth", 1},
     };
     Scene scene;
@@ -91,9 +99,10 @@ Scene parseScene(const std::string& text, const std::string& file) {
         if (!(words >> key)) continue;
         const auto it = arity.find(key);
         if (it == arity.end())
-            throw cg::InputError(file, line,
-                                 "unknown shape '" + key +
-                                     "' (bounds, threshold, blob, sphere, torus, ellipsoid, smooth)");
+            throw cg::InputError(
+                file, line,
+                "unknown shape '" + key +
+                    "' (bounds, threshold, blob, sphere, torus, ellipsoid, smooth)");
         std::vector<double> v;
         while (words >> w)
             v.push_back(number(w, file, line));
@@ -110,8 +119,9 @@ Scene parseScene(const std::string& text, const std::string& file) {
             scene.lo = Vec3(v[0], v[1], v[2]);
             scene.hi = Vec3(v[3], v[4], v[5]);
             if (!(scene.lo.x < scene.hi.x && scene.lo.y < scene.hi.y && scene.lo.z < scene.hi.z))
-                throw cg::InputError(file, line, "bounds: the low corner must be below the high "
-                                                 "one on every axis");
+                throw cg::InputError(file, line,
+                                     "bounds: the low corner must be below the high "
+                                     "one on every axis");
             bounds = true;
         } else if (key == "threshold") {
             if (threshold) throw cg::InputError(file, line, "threshold given twice");

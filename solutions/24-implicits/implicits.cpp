@@ -78,7 +78,8 @@ std::vector<Segment2> marchingSquares(const Grid2& grid) {
                 int a = m, b = (m + 1) % 4;
                 // Edges 0 and 1 run upward in x or y; edges 2 and 3 run downward: swap them.
                 if (m >= 2) std::swap(a, b);
-                const Vec2 pa = grid.point(i + di[a], j + dj[a]), pb = grid.point(i + di[b], j + dj[b]);
+                const Vec2 pa = grid.point(i + di[a], j + dj[a]),
+                           pb = grid.point(i + di[b], j + dj[b]);
                 return pa + edgeCrossing(f[std::size_t(a)], f[std::size_t(b)]) * (pb - pa);
             };
             for (int k = 0; k < s.count; ++k)
@@ -109,21 +110,26 @@ cg::TriMesh marchingCubes(const Grid3& grid) {
                     int& v = vertexOnEdge[3 * grid.index(ia, ja, ka) + std::size_t(axis)];
                     if (v < 0) {
                         const Vec3 pa = grid.point(ia, ja, ka);
-                        const Vec3 pb = grid.point(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1));
+                        const Vec3 pb =
+                            grid.point(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1));
                         v = int(mesh.positions.size());
                         mesh.positions.push_back(pa + edgeCrossing(f[a], f[b]) * (pb - pa));
                     }
                     return v;
                 };
-                // next[v] = the vertex that follows v around its loop.
+                // The faces' segments as vertex pairs; a loop goes on from each segment to the
+                // one that starts where it ends.
                 int from[12], to[12], count = 0;
                 for (const auto& face : kCellFaces) {
-                    const std::array<double, 4> fv = {f[face[0]], f[face[1]], f[face[2]], f[face[3]]};
+                    const std::array<double, 4> fv = {f[face[0]], f[face[1]], f[face[2]],
+                                                      f[face[3]]};
                     const CellSegments s = squareSegments(fv, (fv[0] + fv[1] + fv[2] + fv[3]) / 4);
                     for (int n = 0; n < s.count; ++n) {
                         const CellSegment seg = s.segments[std::size_t(n)];
-                        from[count] = vertex(face[std::size_t(seg.from)], face[std::size_t(seg.from + 1) % 4]);
-                        to[count] = vertex(face[std::size_t(seg.to)], face[std::size_t(seg.to + 1) % 4]);
+                        from[count] = vertex(face[std::size_t(seg.from)],
+                                             face[std::size_t(seg.from + 1) % 4]);
+                        to[count] =
+                            vertex(face[std::size_t(seg.to)], face[std::size_t(seg.to + 1) % 4]);
                         ++count;
                     }
                 }

@@ -12,8 +12,8 @@ using cg::testing::expectRefused;
 // side in another, which opens the contour there (the classic crack). x^2 + y^2 - 1 on a grid of
 // spacing 1/2 is exactly 0 at (+-1, 0) and (0, +-1).
 TEST(Extremes, Task1_ZeroValuesOnTheLattice) {
-    const Grid2 g = sampleGrid([](Vec2 p) { return p.x * p.x + p.y * p.y - 1; }, Vec2(-1.5), 0.5,
-                               6, 6);
+    const Grid2 g =
+        sampleGrid([](Vec2 p) { return p.x * p.x + p.y * p.y - 1; }, Vec2(-1.5), 0.5, 6, 6);
     ASSERT_EQ(g.at(1, 3), 0.0) << "the test's field is 0 at (-1, 0)";
     const std::vector<Segment2> s = marchingSquares(g);
     for (const Segment2& x : s)
@@ -57,11 +57,13 @@ TEST(Extremes, Task2_ThinPlateBelowTheGridSpacing) {
     const Field3 disc = [&](Vec3 p) {
         return std::max(std::fabs(p.z - z0) - thick / 2, std::hypot(p.x, p.y) - radius);
     };
-    const cg::TriMesh coarse = marchingCubes(sampleGrid(disc, Vec3(-0.9, -0.9, -0.2), 0.1, 18, 18, 4));
+    const cg::TriMesh coarse =
+        marchingCubes(sampleGrid(disc, Vec3(-0.9, -0.9, -0.2), 0.1, 18, 18, 4));
     EXPECT_TRUE(finite(coarse));
     EXPECT_EQ(badEdges(coarse), 0u) << "the pieces of a thin plate found on a coarse grid must "
                                        "still be closed";
-    const cg::TriMesh fine = marchingCubes(sampleGrid(disc, Vec3(-0.9, -0.9, -0.05), 0.01, 180, 180, 10));
+    const cg::TriMesh fine =
+        marchingCubes(sampleGrid(disc, Vec3(-0.9, -0.9, -0.05), 0.01, 180, 180, 10));
     EXPECT_EQ(badEdges(fine), 0u);
     const double area = 2 * M_PI * radius * radius + 2 * M_PI * radius * thick;
     EXPECT_NEAR(meshArea(fine) / area, 1.0, 0.02)

@@ -39,8 +39,9 @@ void expectSecondOrder(const std::vector<double>& e, const std::string& what) {
     const double p1 = order(e[0], e[1]), p2 = order(e[1], e[2]);
     EXPECT_TRUE(p1 >= kOrder && p2 >= kOrder)
         << what << ": relative errors " << e[0] << ", " << e[1] << ", " << e[2]
-        << " at 16, 32, 64 cells converge at order " << p1 << ", then " << p2 << " (want >= "
-        << kOrder << "). An order near 1 or below: vertices not at the zero crossing t = a / "
+        << " at 16, 32, 64 cells converge at order " << p1 << ", then " << p2
+        << " (want >= " << kOrder
+        << "). An order near 1 or below: vertices not at the zero crossing t = a / "
         << "(a - b) (at the edge's midpoint, say); reread §24.4.1 and §24.6.1";
 }
 
@@ -120,9 +121,10 @@ TEST(Unit, Task1_CircleConvergesAtSecondOrder) {
     const Vec2 c(0.0123, -0.031);
     std::vector<double> eLength, eArea;
     for (int n : {16, 32, 64}) {
-        const std::vector<Segment2> s = marchingSquares(sampleGrid(
-            [&](Vec2 p) { return glm::distance(p, c) - 1; }, Vec2(-1.3), 2.6 / n, n, n));
-        ASSERT_EQ(openEnds(s), 0u) << n << " cells: the contour of a circle must be closed, every "
+        const std::vector<Segment2> s = marchingSquares(
+            sampleGrid([&](Vec2 p) { return glm::distance(p, c) - 1; }, Vec2(-1.3), 2.6 / n, n, n));
+        ASSERT_EQ(openEnds(s), 0u) << n
+                                   << " cells: the contour of a circle must be closed, every "
                                       "end the start of the next segment (§24.2)";
         EXPECT_GT(signedArea(s), 0) << "the contour runs clockwise: the inside must be on the "
                                        "left of each segment";
@@ -136,23 +138,23 @@ TEST(Unit, Task1_CircleConvergesAtSecondOrder) {
 // ---------------------------------------------------------------- Task 24.2: marching cubes
 
 TEST(Unit, Task2_SphereConvergesAtSecondOrder) {
-    expectSecondOrder(errors([](int n) { return meshArea(marchingCubes(sphereGrid(n))); },
-                             kSphereArea),
-                      "the sphere's area");
-    expectSecondOrder(errors([](int n) { return meshVolume(marchingCubes(sphereGrid(n))); },
-                             kSphereVolume),
-                      "the sphere's volume");
+    expectSecondOrder(
+        errors([](int n) { return meshArea(marchingCubes(sphereGrid(n))); }, kSphereArea),
+        "the sphere's area");
+    expectSecondOrder(
+        errors([](int n) { return meshVolume(marchingCubes(sphereGrid(n))); }, kSphereVolume),
+        "the sphere's volume");
     const double e = std::fabs(meshArea(marchingCubes(sphereGrid(64))) / kSphereArea - 1);
     EXPECT_LT(e, 1e-3) << "the sphere's area at 64 cells is off by " << e;
 }
 
 TEST(Unit, Task2_TorusConvergesAtSecondOrder) {
-    expectSecondOrder(errors([](int n) { return meshArea(marchingCubes(torusGrid(n))); },
-                             kTorusArea),
-                      "the torus's area");
-    expectSecondOrder(errors([](int n) { return meshVolume(marchingCubes(torusGrid(n))); },
-                             kTorusVolume),
-                      "the torus's volume");
+    expectSecondOrder(
+        errors([](int n) { return meshArea(marchingCubes(torusGrid(n))); }, kTorusArea),
+        "the torus's area");
+    expectSecondOrder(
+        errors([](int n) { return meshVolume(marchingCubes(torusGrid(n))); }, kTorusVolume),
+        "the torus's volume");
 }
 
 // Closed: every edge in exactly two triangles that run it opposite ways; the sphere's Euler
@@ -202,7 +204,8 @@ TEST(Unit, Task2_OneVertexPerCrossedGridEdge) {
 // neighbour, and the mesh cracks there.
 TEST(Unit, Task2_WatertightOnSaddleFaces) {
     const Field3 rippled = [](Vec3 p) {
-        return glm::length(p) - 1 + 0.35 * std::sin(7 * p.x) * std::sin(7 * p.y) * std::sin(7 * p.z);
+        return glm::length(p) - 1 +
+               0.35 * std::sin(7 * p.x) * std::sin(7 * p.y) * std::sin(7 * p.z);
     };
     const Grid3 g = sampleGrid(rippled, Vec3(-1.6), 0.16, 20, 20, 20);
     // The faces whose corners alternate: the test means something only if there are many.
@@ -382,7 +385,8 @@ TEST(Unit, Task6_KeepsTheBracketAndReturnsItsMiddle) {
 
 TEST(Images, Task1_Contour) {
     const Scene s = dataScene("blobs.txt");
-    cg::testing::expectMatchesReference("contour", contourPicture(s, 24).render(kContourPixelsPerMm),
+    cg::testing::expectMatchesReference("contour",
+                                        contourPicture(s, 24).render(kContourPixelsPerMm),
                                         "Compare output.png with reference.png: a contour that "
                                         "breaks, or sits off the blue dots' edge: Task 24.1; a "
                                         "different shape: the blobby field (Task 24.3)");

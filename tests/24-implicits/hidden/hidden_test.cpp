@@ -28,8 +28,8 @@ TEST(Hidden, Task2_EllipsoidVolumeConverges) {
         EXPECT_EQ(badEdges(m), 0u) << "a hidden variant: the ellipsoid's mesh must be closed";
         e.push_back(std::fabs(meshVolume(m) / (4 * M_PI / 3 * kAxes.x * kAxes.y * kAxes.z) - 1));
     }
-    EXPECT_GE(order(e[0], e[1]), 1.7) << "a hidden variant: the ellipsoid's volume, errors "
-                                      << e[0] << ", " << e[1] << ", " << e[2];
+    EXPECT_GE(order(e[0], e[1]), 1.7) << "a hidden variant: the ellipsoid's volume, errors " << e[0]
+                                      << ", " << e[1] << ", " << e[2];
     EXPECT_GE(order(e[1], e[2]), 1.7);
 }
 
@@ -62,7 +62,8 @@ TEST(Hidden, Task5_EllipsoidTraced) {
             const Ray ray{Vec3(dx, dy, 3), glm::normalize(Vec3(-0.1, 0.05, -1))};
             const double exact = ellipsoidHit(ray);
             const Hit hit = traceSurface(f, ray, TraceOptions{});
-            ASSERT_EQ(hit.hit, std::isfinite(exact)) << "a hidden variant: ray " << dx << ", " << dy;
+            ASSERT_EQ(hit.hit, std::isfinite(exact))
+                << "a hidden variant: ray " << dx << ", " << dy;
             if (hit.hit) {
                 EXPECT_NEAR(hit.t, exact, 1e-9) << "a hidden variant: the ellipsoid's hit";
             }
