@@ -33,13 +33,14 @@ TEST(Hidden, Task2_EllipsoidVolumeConverges) {
     EXPECT_GE(order(e[1], e[2]), 1.7);
 }
 
-// Two tori side by side, overlapping in the middle and smoothly joined: a surface of genus 2,
-// whose Euler characteristic is 2 - 2g = -2.
+// Two tori side by side, overlapping in the middle and joined by the plain union (the smooth
+// union is Task 24.3's, graded apart): a surface of genus 2, whose Euler characteristic is
+// 2 - 2g = -2.
 TEST(Hidden, Task2_GenusTwoBlob) {
     const Field3 f = [](Vec3 p) {
         const double a = std::hypot(std::hypot(p.x + 0.7, p.y) - 0.8, p.z) - 0.25;
         const double b = std::hypot(std::hypot(p.x - 0.7, p.y) - 0.8, p.z) - 0.25;
-        return std::min(a, b) - 0.0; // the plain union: smoothUnion is Task 24.3's
+        return std::min(a, b);
     };
     const cg::TriMesh m = marchingCubes(gridAround(f, 64, 1.8, 0.35));
     EXPECT_EQ(badEdges(m), 0u) << "a hidden variant: a genus-2 shape's mesh must be closed";
