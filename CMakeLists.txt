@@ -217,7 +217,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/24-implicits)
         GIVEN   grid.cpp scene.cpp pictures.cpp
         LIBS    cg_mesh
         TEST_LIBS cg_openvdb
-        PICTURE traced.png)
+        PICTURE traced.png
+        BENCHMARK benchmark.cpp)
 endif()
 
 cg_add_lab(30-monte-carlo
