@@ -199,6 +199,30 @@ cg_add_lab(22-splines
     WINDOW_TEST parameterizations.png
     PICTURE parameterizations.png)
 
+# Lab 23's tests hold the student's Catmull-Clark against OpenSubdiv's Far refinement and limit
+# masks on the same control meshes (TEST_LIBS: a student file that calls OpenSubdiv does not
+# link); its benchmark races the student's refinement against OpenSubdiv's (BENCHMARK_LIBS).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/23-subdivision)
+    # Debian 12's OpenSubdivConfig.cmake names static libraries its package does not ship
+    # (libosdCPU.a), so find_package(OpenSubdiv) stops there: the shared library and the headers
+    # of libosd-dev are found directly instead.
+    find_library(CG_OSD_CPU osdCPU REQUIRED)
+    find_path(CG_OSD_INCLUDE opensubdiv/far/topologyRefiner.h REQUIRED)
+    add_library(cg_opensubdiv INTERFACE)
+    target_link_libraries(cg_opensubdiv INTERFACE ${CG_OSD_CPU})
+    target_include_directories(cg_opensubdiv SYSTEM INTERFACE ${CG_OSD_INCLUDE})
+    cg_add_lab(23-subdivision
+        TITLE   "Subdivision surfaces: Bezier patches, Catmull-Clark with extraordinary vertices, creases and limit positions"
+        HEADER  subdivision.h
+        STUDENT subdivision.cpp
+        GIVEN   mesh_file.cpp pictures.cpp
+        LIBS    cg_mesh
+        TEST_LIBS cg_opensubdiv
+        BENCHMARK benchmark.cpp
+        BENCHMARK_LIBS cg_opensubdiv
+        PICTURE refined.png)
+endif()
+
 cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h

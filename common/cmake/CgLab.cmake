@@ -9,6 +9,8 @@
 # Optional, for labs that need them:
 #       MUST_NOT_COMPILE must-not-compile  # tests/<id>/<dir>/*.cpp: snippets the header must reject
 #       BENCHMARK benchmark.cpp            # labs/<id>/<file>: a Google Benchmark of the lab's code
+#       BENCHMARK_LIBS OpenSubdiv::osdCPU  # libraries only the benchmark links (the baseline it
+#                                          # races the student's code against)
 #       GIVEN renderer.cpp                 # labs/<id>/<files>: given code besides the driver that
 #                                          # calls the student's functions (compiled once)
 #       DRIVER_LIBS cg_viewer              # more libraries for the driver (cg_viewer: --window)
@@ -124,7 +126,8 @@ set_target_properties(cg_pch_driver cg_pch_lab cg_pch_test PROPERTIES CXX_COMPIL
 
 function(cg_add_lab id)
     cmake_parse_arguments(LAB "" "TITLE;HEADER;PICTURE;MUST_NOT_COMPILE;BENCHMARK"
-                          "STUDENT;DATA_EXTRA;GIVEN;DRIVER_LIBS;WINDOW_TEST;LIBS;TEST_LIBS" ${ARGN})
+                          "STUDENT;DATA_EXTRA;GIVEN;DRIVER_LIBS;WINDOW_TEST;LIBS;TEST_LIBS;BENCHMARK_LIBS"
+                          ${ARGN})
     string(REGEX MATCH "^[0-9][0-9]" nn "${id}")
     set(labdir ${CMAKE_SOURCE_DIR}/labs/${id})
     set(soldir ${CMAKE_SOURCE_DIR}/solutions/${id})
@@ -170,6 +173,7 @@ function(cg_add_lab id)
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_DRIVER_LIBS "${LAB_DRIVER_LIBS}")
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_LIBS "${LAB_LIBS}")
     set_property(GLOBAL PROPERTY CG_LAB_${nn}_TEST_LIBS "${LAB_TEST_LIBS}")
+    set_property(GLOBAL PROPERTY CG_LAB_${nn}_BENCHMARK_LIBS "${LAB_BENCHMARK_LIBS}")
 
     # Hidden variants (tests/<id>/hidden/) are compiled in when present: the instructor's kit
     # has them, the student release does not.
@@ -363,8 +367,9 @@ function(_cg_lab_benchmark id nn suffix flavour files source)
     target_compile_definitions(lab${nn}${suffix}_benchmark PRIVATE
                                "CG_LAB_DATA_DIR=::cg::kitPath(\"labs/${id}/data\")")
     target_compile_options(lab${nn}${suffix}_benchmark PRIVATE -include cg/paths.h)
+    get_property(benchmark_libs GLOBAL PROPERTY CG_LAB_${nn}_BENCHMARK_LIBS)
     target_link_libraries(lab${nn}${suffix}_benchmark PRIVATE lab${nn}${suffix}_benchlib cg
-                          benchmark::benchmark)
+                          benchmark::benchmark ${benchmark_libs})
     if(NOT flavour STREQUAL "solution")
         # The starter's benchmark is built when asked for (tools/labs build ...): until the
         # tasks are written it has nothing to measure, and link-time optimization is slow.

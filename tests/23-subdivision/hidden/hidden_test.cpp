@@ -1,0 +1,86 @@
+// Hidden variants of lab 23-subdivision (instructor only: left out of the student release).
+// Other control meshes, so that a submission tuned to the visible ones fails: a fan of valence
+// 7, a creased hexagonal tower, a ring (a closed quad mesh of genus 1 with a valence-6 vertex
+// strip), each held against OpenSubdiv as the visible tests are.
+#include "../support.h"
+
+using namespace subdiv;
+using namespace sdtest;
+
+namespace {
+
+// A hexagonal tower: a hexagon below, six quads, six triangles to an apex (valence 6), with
+// the hexagon's rim creased.
+ControlMesh hexTower() {
+    ControlMesh m;
+    const int n = 6;
+    for (int k = 0; k < 2; ++k)
+        for (int i = 0; i < n; ++i) {
+            const double a = 2 * std::numbers::pi * i / n;
+            m.positions.push_back({std::cos(a), k ? 0.8 : -1.0, -std::sin(a)});
+        }
+    m.positions.push_back({0.2, 1.7, 0.1});
+    std::vector<int> bottom;
+    for (int i = 0; i < n; ++i)
+        bottom.push_back((n - i) % n);
+    m.faces.push_back(bottom);
+    for (int i = 0; i < n; ++i) {
+        const int j = (i + 1) % n;
+        m.faces.push_back({i, j, n + j, n + i});
+        m.creases.push_back({i, j});
+    }
+    for (int i = 0; i < n; ++i)
+        m.faces.push_back({n + i, n + (i + 1) % n, 2 * n});
+    return m;
+}
+
+// A torus of 8 x 4 quads, one ring of vertices pinched in: closed, no boundary, valence 4
+// everywhere but where two quads are merged into a pentagon-free split (a triangle pair).
+ControlMesh ring() {
+    ControlMesh m;
+    const int nu = 8, nv = 4;
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            const double a = 2 * std::numbers::pi * i / nu, b = 2 * std::numbers::pi * j / nv;
+            const double r = 1.0 + 0.4 * std::cos(b) * (i == 0 ? 0.5 : 1.0);
+            m.positions.push_back({r * std::cos(a), 0.4 * std::sin(b), -r * std::sin(a)});
+        }
+    auto at = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            if (i == 3 && j == 1) { // one quad split in two triangles: valence 5 and 3 vertices
+                m.faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+                m.faces.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+                continue;
+            }
+            m.faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    return m;
+}
+
+} // namespace
+
+TEST(Hidden, Task5_OtherValences) {
+    expectVertexPoints(fan(7), "a fan of 7 quads", "the smooth rule at valence 7 (§23.3)");
+    expectVertexPoints(hexTower(), "a creased hexagonal tower",
+                       "the smooth rule at valence 6, the crease rule on the rim (§23.3)");
+    expectVertexPoints(ring(), "a ring with one split quad", "valences 3 to 5, closed (§23.3)");
+}
+
+TEST(Hidden, Task6_OtherMeshes) {
+    expectRefinementMatches(fan(7), 2, "a fan of 7 quads");
+    expectRefinementMatches(hexTower(), 2, "a creased hexagonal tower");
+    expectRefinementMatches(ring(), 2, "a ring with one split quad");
+}
+
+TEST(Hidden, Task6_HexTowerPicture) {
+    cg::testing::expectMatchesReferenceIn(
+        CG_LAB_HIDDEN_REF_DIR, "hextower", meshPicture(toTriMesh(refineUniform(hexTower(), 3))),
+        "the creased hexagonal tower differs (§23.3)", cg::testing::labThresholds());
+}
+
+TEST(Hidden, Task7_OtherMeshes) {
+    expectLimit(fan(7), 1, "a fan of 7 quads", "smooth limit at valence 7 (§23.3)");
+    expectLimit(hexTower(), 1, "a creased hexagonal tower", "crease and smooth limits (§23.3)");
+    expectLimit(ring(), 1, "a ring with one split quad", "smooth limits (§23.3)");
+}
