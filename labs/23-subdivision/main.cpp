@@ -39,7 +39,8 @@ constexpr int kStudyLevels = 6;
 // Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
 // draws what the written tasks allow and names the rest.
 cg::TaskSurvey surveySubdivisionTasks() {
-    static const ControlMesh quad = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2, 3}}, {}};
+    static const ControlMesh quad = {
+        {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2, 3}}, {}};
     // clang-format off
     return cg::TaskSurvey("23-subdivision", {
         {"23.1", "a Bezier patch's point", [] { bezierPatchPoint(BezierPatch{}, 0.5, 0.5); }},
@@ -48,7 +49,6 @@ cg::TaskSurvey surveySubdivisionTasks() {
         {"23.4", "edge points", [] { edgePoints(quad, EdgeTable{}, {}); }},
         {"23.5", "vertex points", [] { vertexPoints(ControlMesh{}, EdgeTable{}, {}); }},
         {"23.6", "one step", [] { refine(ControlMesh{}); }},
-        {"23.6", "the face count", [] { refinedFaceCount(quad, 1); }},
         {"23.6", "several steps", [] { refineUniform(quad, 0); }},
         {"23.7", "limit positions", [] { limitPositions(ControlMesh{}); }},
     });
@@ -125,15 +125,11 @@ int main(int argc, char** argv) {
         cg::TaskSurvey tasks = surveySubdivisionTasks();
         const ControlMesh control = readControlMesh(meshFile);
         // Refused before anything is drawn: a level past the face budget is bad input.
-        std::size_t faces = 0;
-        if (tasks.written({"23.6"})) {
-            faces = refinedFaceCount(control, levels);
-            if (faces > kMaxFaces)
-                throw cg::InputError("--levels " + std::to_string(levels) + ": " + meshFile +
-                                     " would have " + std::to_string(faces) +
-                                     " faces, more than the budget of " +
-                                     std::to_string(kMaxFaces));
-        }
+        const std::size_t faces = refinedFaceCount(control, levels);
+        if (faces > kMaxFaces)
+            throw cg::InputError("--levels " + std::to_string(levels) + ": " + meshFile +
+                                 " would have " + std::to_string(faces) +
+                                 " faces, more than the budget of " + std::to_string(kMaxFaces));
 
         struct Picture {
             std::string name;
@@ -145,7 +141,8 @@ int main(int argc, char** argv) {
             {"patches.png",
              [] { return meshPicture(tessellatePatches(examplePatches(), 8), 2 * kPictureSize); },
              {}},
-            {"refined.png", [&] { return meshPicture(toTriMesh(refineUniform(control, levels))); },
+            {"refined.png",
+             [&] { return meshPicture(toTriMesh(refineUniform(control, levels))); },
              {}},
             {"levels.png",
              [&] {
@@ -156,7 +153,8 @@ int main(int argc, char** argv) {
              },
              {}},
             {"limit.png",
-             [&] { return meshPicture(toTriMesh(limitMesh(control, std::max(levels, 1)))); }, {}},
+             [&] { return meshPicture(toTriMesh(limitMesh(control, std::max(levels, 1)))); },
+             {}},
         };
         for (Picture& p : pictures)
             tasks.attempt(p.name, [&] { p.image = p.make(); });

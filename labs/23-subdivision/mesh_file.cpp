@@ -25,8 +25,9 @@ int vertexIndex(const std::string& word, int vertexCount, const std::string& pat
         throw cg::InputError(path, line, "'" + word + "' is not a vertex index");
     if (index < 0) index += vertexCount + 1; // -1 is the last vertex read
     if (index < 1 || index > vertexCount)
-        throw cg::InputError(path, line, "vertex " + head + " is not defined (" +
-                                             std::to_string(vertexCount) + " so far)");
+        throw cg::InputError(path, line,
+                             "vertex " + head + " is not defined (" + std::to_string(vertexCount) +
+                                 " so far)");
     return int(index - 1);
 }
 
@@ -45,9 +46,9 @@ double number(std::istringstream& in, const std::string& path, int line) {
     return x;
 }
 
-// The surface checks, each naming the line of the face or crease at fault. Directed edges
-// (from, to, line) sorted: a pair written twice the same way is two faces that disagree about
-// which side is out; an undirected pair in three faces is not a surface.
+// The surface checks, each naming the line of the face or crease at fault. Edges (from, to,
+// line) sorted: an undirected pair in three faces is not a surface; a directed pair written
+// twice is two faces that disagree about which side is out.
 void checkSurface(const ControlMesh& m, const std::vector<int>& faceLine,
                   const std::vector<int>& creaseLine, const std::vector<int>& vertexLine,
                   const std::string& path) {
@@ -65,6 +66,12 @@ void checkSurface(const ControlMesh& m, const std::vector<int>& faceLine,
     auto edgeName = [](int a, int b) {
         return std::to_string(a + 1) + "-" + std::to_string(b + 1);
     };
+    for (std::size_t i = 2; i < undirected.size(); ++i) {
+        const auto [a, b, line] = undirected[i];
+        if (std::get<0>(undirected[i - 2]) == a && std::get<1>(undirected[i - 2]) == b)
+            throw cg::InputError(path, line,
+                                 "the edge " + edgeName(a, b) + " is in more than two faces");
+    }
     for (std::size_t i = 1; i < directed.size(); ++i) {
         const auto [a, b, line] = directed[i];
         if (std::get<0>(directed[i - 1]) == a && std::get<1>(directed[i - 1]) == b)
@@ -72,12 +79,6 @@ void checkSurface(const ControlMesh& m, const std::vector<int>& faceLine,
                                  "the edge " + edgeName(a, b) +
                                      " runs the same way in two faces: one of them is "
                                      "turned inside out");
-    }
-    for (std::size_t i = 2; i < undirected.size(); ++i) {
-        const auto [a, b, line] = undirected[i];
-        if (std::get<0>(undirected[i - 2]) == a && std::get<1>(undirected[i - 2]) == b)
-            throw cg::InputError(path, line,
-                                 "the edge " + edgeName(a, b) + " is in more than two faces");
     }
     for (std::size_t c = 0; c < m.creases.size(); ++c) {
         const int a = std::min(m.creases[c][0], m.creases[c][1]);
@@ -96,7 +97,8 @@ void checkSurface(const ControlMesh& m, const std::vector<int>& faceLine,
             used[std::size_t(v)] = true;
     for (std::size_t v = 0; v < used.size(); ++v)
         if (!used[v])
-            throw cg::InputError(path, vertexLine[v], "vertex " + std::to_string(v + 1) + " is in no face");
+            throw cg::InputError(path, vertexLine[v],
+                                 "vertex " + std::to_string(v + 1) + " is in no face");
 }
 
 } // namespace
@@ -119,8 +121,8 @@ ControlMesh readControlMesh(const std::string& path) {
                          z = number(in, path, line);
             std::string extra;
             if (in >> extra) // "v x y z w" and vertex colours are not for this lab
-                throw cg::InputError(path, line, "a vertex is 3 numbers (x y z); '" + extra +
-                                                     "' is one too many");
+                throw cg::InputError(
+                    path, line, "a vertex is 3 numbers (x y z); '" + extra + "' is one too many");
             m.positions.emplace_back(x, y, z);
             vertexLine.push_back(line);
         } else if (key == "f") {
@@ -129,13 +131,14 @@ ControlMesh readControlMesh(const std::string& path) {
             while (in >> word) {
                 const int v = vertexIndex(word, int(m.positions.size()), path, line);
                 if (std::find(face.begin(), face.end(), v) != face.end())
-                    throw cg::InputError(path, line, "vertex " + std::to_string(v + 1) +
-                                                         " is in this face twice");
+                    throw cg::InputError(
+                        path, line, "vertex " + std::to_string(v + 1) + " is in this face twice");
                 face.push_back(v);
             }
             if (face.size() < 3)
-                throw cg::InputError(path, line, "a face needs 3 or more vertices, not " +
-                                                     std::to_string(face.size()));
+                throw cg::InputError(path, line,
+                                     "a face needs 3 or more vertices, not " +
+                                         std::to_string(face.size()));
             m.faces.push_back(face);
             faceLine.push_back(line);
         } else if (key == "crease") {
@@ -151,8 +154,8 @@ ControlMesh readControlMesh(const std::string& path) {
                    key == "usemtl" || key == "mtllib") {
             continue;
         } else {
-            throw cg::InputError(path, line, "unknown statement '" + key +
-                                                 "' (v, f and crease are read)");
+            throw cg::InputError(path, line,
+                                 "unknown statement '" + key + "' (v, f and crease are read)");
         }
     }
     if (m.faces.empty()) throw cg::InputError(path, line, "no faces");

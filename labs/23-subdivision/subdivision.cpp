@@ -6,7 +6,7 @@
 //   23.3 facePoints           the centroid of each face
 //   23.4 edgePoints           smooth edges: ends and face points averaged; sharp: the midpoint
 //   23.5 vertexPoints         smooth, crease and corner rules, any valence
-//   23.6 refine               one Catmull-Clark step, its face count, and several under a budget
+//   23.6 refine               one Catmull-Clark step, and several under a face budget
 //   23.7 limitPositions       where each vertex of a quad mesh ends up after infinitely many steps
 //
 // Each CG_TODO throws "not implemented" until you replace it with your code.
@@ -56,11 +56,6 @@ std::vector<Point> vertexPoints(const ControlMesh& mesh, const EdgeTable& edges,
 // creases per crease.
 ControlMesh refine(const ControlMesh& mesh) {
     CG_TODO("Task 23.6: the new points, then k quads per face and two creases per crease");
-}
-
-// Task 23.6: the corner count after one step, times 4 per further step, stopping at SIZE_MAX.
-std::size_t refinedFaceCount(const ControlMesh& mesh, int levels) {
-    CG_TODO("Task 23.6: the corners after one step, times 4 per further step");
 }
 
 // Task 23.6: refuse first (a negative level, or a result past the budget), then step.

@@ -18,6 +18,7 @@
 #include "cg/todo.h" // CG_TODO, in the starter
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -103,14 +104,23 @@ std::vector<Point> vertexPoints(const ControlMesh& mesh, const EdgeTable& edges,
 // and (its edge point, vertex point of b), in the order of mesh.creases.
 ControlMesh refine(const ControlMesh& mesh);
 
-// Task 23.6: how many faces `levels` steps make: the sum of the faces' corner counts after one
-// step, four times as many at each step after that; the mesh's own face count for 0 levels.
-// Saturates at SIZE_MAX rather than wrapping.
-std::size_t refinedFaceCount(const ControlMesh& mesh, int levels);
+// How many faces `levels` steps make: the sum of the faces' corner counts after one step (a face
+// with k corners makes k quads), four times as many at each step after that; the mesh's own
+// face count for 0 levels. Saturates at SIZE_MAX rather than wrapping.
+inline std::size_t refinedFaceCount(const ControlMesh& mesh, int levels) {
+    if (levels <= 0) return mesh.faces.size();
+    std::size_t faces = 0;
+    for (const std::vector<int>& face : mesh.faces)
+        faces += face.size();
+    for (int level = 1; level < levels; ++level)
+        faces = faces > SIZE_MAX / 4 ? SIZE_MAX : faces * 4;
+    return faces;
+}
 
 // Task 23.6: `levels` steps, each on the result of the one before; 0 levels return the mesh.
 // Throws cg::InputError (one line, naming the level, the face count and the budget) when the
-// result would have more than faceBudget faces, or when levels < 0, before doing any work.
+// result would have more than faceBudget faces (refinedFaceCount), or when levels < 0, before
+// doing any work.
 ControlMesh refineUniform(const ControlMesh& mesh, int levels, std::size_t faceBudget = kMaxFaces);
 
 // Task 23.7 (§23.3): where each vertex ends up after infinitely many steps, on a mesh whose

@@ -6,7 +6,7 @@
 //   23.3 facePoints           the centroid of each face
 //   23.4 edgePoints           smooth edges: ends and face points averaged; sharp: the midpoint
 //   23.5 vertexPoints         smooth, crease and corner rules, any valence
-//   23.6 refine               one Catmull-Clark step, its face count, and several under a budget
+//   23.6 refine               one Catmull-Clark step, and several under a face budget
 //   23.7 limitPositions       where each vertex of a quad mesh ends up after infinitely many steps
 //
 // Each CG_TODO throws "not implemented" until you replace it with your code.
@@ -59,7 +59,8 @@ EdgeTable buildEdges(const ControlMesh& mesh) {
                                      std::to_string(a) + "-" + std::to_string(b) +
                                      " from a vertex to itself");
             const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-            auto [it, added] = found.try_emplace(key, Edge{{key.first, key.second}, {-1, -1}, true});
+            auto [it, added] =
+                found.try_emplace(key, Edge{{key.first, key.second}, {-1, -1}, true});
             Edge& e = it->second;
             const std::string name = std::to_string(key.first) + "-" + std::to_string(key.second);
             if (added) {
@@ -84,8 +85,8 @@ EdgeTable buildEdges(const ControlMesh& mesh) {
     for (const std::array<int, 2>& c : mesh.creases) {
         auto it = found.find({std::min(c[0], c[1]), std::max(c[0], c[1])});
         if (it == found.end())
-            throw cg::InputError("the crease " + std::to_string(c[0]) + "-" +
-                                 std::to_string(c[1]) + " is not an edge of the mesh");
+            throw cg::InputError("the crease " + std::to_string(c[0]) + "-" + std::to_string(c[1]) +
+                                 " is not an edge of the mesh");
         it->second.sharp = true;
     }
     EdgeTable table;
@@ -125,13 +126,13 @@ std::vector<Point> edgePoints(const ControlMesh& mesh, const EdgeTable& edges,
     std::vector<Point> points;
     points.reserve(edges.edges.size());
     for (const Edge& e : edges.edges) {
-        const Point ends = mesh.positions[std::size_t(e.v[0])] + mesh.positions[std::size_t(e.v[1])];
+        const Point ends =
+            mesh.positions[std::size_t(e.v[0])] + mesh.positions[std::size_t(e.v[1])];
         if (e.sharp)
             points.push_back(ends / 2.0);
         else
-            points.push_back((ends + facePts[std::size_t(e.faces[0])] +
-                              facePts[std::size_t(e.faces[1])]) /
-                             4.0);
+            points.push_back(
+                (ends + facePts[std::size_t(e.faces[0])] + facePts[std::size_t(e.faces[1])]) / 4.0);
     }
     return points;
 }
@@ -157,7 +158,8 @@ std::vector<Point> vertexPoints(const ControlMesh& mesh, const EdgeTable& edges,
         };
         std::vector<Point> sharpEnds;
         for (int k : ve)
-            if (edges.edges[std::size_t(k)].sharp) sharpEnds.push_back(far(edges.edges[std::size_t(k)]));
+            if (edges.edges[std::size_t(k)].sharp)
+                sharpEnds.push_back(far(edges.edges[std::size_t(k)]));
         const bool corner = sharpEnds.size() >= 3 || vertexFaces[v].size() == 1;
         if (ve.empty() || corner) {
             points[v] = V;
@@ -199,9 +201,8 @@ ControlMesh refine(const ControlMesh& mesh) {
     }
     for (const std::array<int, 2>& c : mesh.creases) {
         const Edge key{{std::min(c[0], c[1]), std::max(c[0], c[1])}, {0, 0}, true};
-        const auto it = std::lower_bound(
-            table.edges.begin(), table.edges.end(), key,
-            [](const Edge& a, const Edge& b) { return a.v < b.v; });
+        const auto it = std::lower_bound(table.edges.begin(), table.edges.end(), key,
+                                         [](const Edge& a, const Edge& b) { return a.v < b.v; });
         const int e = edgeBase + int(it - table.edges.begin());
         out.creases.push_back({vertexBase + c[0], e});
         out.creases.push_back({e, vertexBase + c[1]});
@@ -209,23 +210,9 @@ ControlMesh refine(const ControlMesh& mesh) {
     return out;
 }
 
-// Task 23.6: the corner count after one step, times 4 per further step, stopping at SIZE_MAX.
-std::size_t refinedFaceCount(const ControlMesh& mesh, int levels) {
-    if (levels <= 0) return mesh.faces.size();
-    std::size_t faces = 0;
-    for (const std::vector<int>& face : mesh.faces)
-        faces += face.size();
-    for (int level = 1; level < levels; ++level) {
-        if (faces > SIZE_MAX / 4) return SIZE_MAX;
-        faces *= 4;
-    }
-    return faces;
-}
-
 // Task 23.6: refuse first (a negative level, or a result past the budget), then step.
 ControlMesh refineUniform(const ControlMesh& mesh, int levels, std::size_t faceBudget) {
-    if (levels < 0)
-        throw cg::InputError("levels must be 0 or more, not " + std::to_string(levels));
+    if (levels < 0) throw cg::InputError("levels must be 0 or more, not " + std::to_string(levels));
     const std::size_t faces = refinedFaceCount(mesh, levels);
     if (faces > faceBudget)
         throw cg::InputError("level " + std::to_string(levels) + " would make " +

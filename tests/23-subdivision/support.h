@@ -73,7 +73,7 @@ inline double diagonal(const std::vector<Point>& p) {
 // ---------------------------------------------------------------- the tests' own topology
 
 struct TestEdge {
-    int a, b;              // a < b
+    int a, b;               // a < b
     std::vector<int> faces; // in face order
 };
 
@@ -272,7 +272,8 @@ inline VertexMap nextMap(const ControlMesh& coarse, const VertexMap& map, const 
         next.toOsd[f] = it->second;
     }
     for (std::size_t e = 0; e < nE; ++e) {
-        const int oe = l.FindEdge(map.toOsd[std::size_t(edges[e].a)], map.toOsd[std::size_t(edges[e].b)]);
+        const int oe =
+            l.FindEdge(map.toOsd[std::size_t(edges[e].a)], map.toOsd[std::size_t(edges[e].b)]);
         next.toOsd[nF + e] = int(l.GetNumFaces()) + oe;
     }
     for (std::size_t v = 0; v < nV; ++v)
@@ -324,12 +325,14 @@ inline std::string str(const Point& p) {
 
 // ---------------------------------------------------------------- the checks the tests share
 
-inline const char* kRefineHint = "check Tasks 23.3-23.5 first (their own tests); then the order of the "
-                          "new points: face points, edge points (sorted edges), vertex points, "
-                          "and the quads (§23.3)";
+inline const char* kRefineHint =
+    "check Tasks 23.3-23.5 first (their own tests); then the order of the "
+    "new points: face points, edge points (sorted edges), vertex points, "
+    "and the quads (§23.3)";
 
 // Your `levels` steps against OpenSubdiv's, level by level.
-inline void expectRefinementMatches(const ControlMesh& control, int levels, const std::string& name) {
+inline void expectRefinementMatches(const ControlMesh& control, int levels,
+                                    const std::string& name) {
     const OsdRefinement osd = osdRefine(control, levels);
     ControlMesh mesh = control;
     VertexMap map = identityMap(control);
@@ -349,7 +352,8 @@ inline void expectRefinementMatches(const ControlMesh& control, int levels, cons
     }
 }
 
-inline void expectEdgePoints(const ControlMesh& m, const std::string& name, const std::string& hint) {
+inline void expectEdgePoints(const ControlMesh& m, const std::string& name,
+                             const std::string& hint) {
     const OsdRefinement osd = osdRefine(m, 1);
     const subdiv::EdgeTable table = testEdgeTable(m);
     const std::vector<Point> got = subdiv::edgePoints(m, table, testFacePoints(m));
@@ -359,12 +363,13 @@ inline void expectEdgePoints(const ControlMesh& m, const std::string& name, cons
         toOsd.push_back(int(m.faces.size()) + osd.level(0).FindEdge(e.v[0], e.v[1]));
     const Difference d = difference(got, osd.positions(1), toOsd);
     const subdiv::Edge& e = table.edges[d.where];
-    EXPECT_LT(d.worst, kTolerance) << name << ": the edge point of " << e.v[0] << "-" << e.v[1]
-                                   << (e.sharp ? " (sharp)" : " (smooth)") << " is "
-                                   << str(got[d.where]) << ". " << hint;
+    EXPECT_LT(d.worst, kTolerance)
+        << name << ": the edge point of " << e.v[0] << "-" << e.v[1]
+        << (e.sharp ? " (sharp)" : " (smooth)") << " is " << str(got[d.where]) << ". " << hint;
 }
 
-inline void expectVertexPoints(const ControlMesh& m, const std::string& name, const std::string& hint) {
+inline void expectVertexPoints(const ControlMesh& m, const std::string& name,
+                               const std::string& hint) {
     const OsdRefinement osd = osdRefine(m, 1);
     const std::size_t base = m.faces.size() + std::size_t(osd.level(0).GetNumEdges());
     const std::vector<Point> got = subdiv::vertexPoints(m, testEdgeTable(m), testFacePoints(m));
@@ -377,7 +382,7 @@ inline void expectVertexPoints(const ControlMesh& m, const std::string& name, co
 }
 
 inline void expectLimit(const ControlMesh& control, int levels, const std::string& name,
-                 const std::string& hint) {
+                        const std::string& hint) {
     const OsdRefinement osd = osdRefine(control, levels);
     const ControlMesh m = osd.mesh(levels);
     const std::vector<Point> got = subdiv::limitPositions(m);

@@ -33,12 +33,12 @@ Point casteljau(std::array<Point, 4> p, double t) {
 Point patchByCurves(const BezierPatch& b, double u, double v) {
     std::array<Point, 4> rows;
     for (int i = 0; i < 4; ++i)
-        rows[std::size_t(i)] = casteljau({b.control[std::size_t(4 * i)], b.control[std::size_t(4 * i + 1)],
-                                          b.control[std::size_t(4 * i + 2)], b.control[std::size_t(4 * i + 3)]},
-                                         v);
+        rows[std::size_t(i)] =
+            casteljau({b.control[std::size_t(4 * i)], b.control[std::size_t(4 * i + 1)],
+                       b.control[std::size_t(4 * i + 2)], b.control[std::size_t(4 * i + 3)]},
+                      v);
     return casteljau(rows, u);
 }
-
 
 } // namespace
 
@@ -77,8 +77,8 @@ TEST(Unit, Task1_MatchesCurveOfCurves) {
         for (double v : {0.2, 0.45, 0.7}) {
             const Point want = patchByCurves(b, u, v), got = bezierPatchPoint(b, u, v);
             EXPECT_LT(glm::distance(got, want), 1e-12)
-                << "at (u, v) = (" << u << ", " << v << "): " << str(got) << ", want "
-                << str(want) << ". P_ij is control[4i + j], i with u and j with v: with u and v "
+                << "at (u, v) = (" << u << ", " << v << "): " << str(got) << ", want " << str(want)
+                << ". P_ij is control[4i + j], i with u and j with v: with u and v "
                 << "swapped the patch comes out transposed (§23.2)";
         }
 }
@@ -110,7 +110,8 @@ TEST(Unit, Task2_FaceEdgesRunCornerToCorner) {
             const int a = face[i], b = face[(i + 1) % face.size()];
             const int e = t.faceEdges[f][i];
             ASSERT_TRUE(e >= 0 && std::size_t(e) < t.edges.size());
-            EXPECT_EQ(t.edges[std::size_t(e)].v, (std::array<int, 2>{std::min(a, b), std::max(a, b)}))
+            EXPECT_EQ(t.edges[std::size_t(e)].v,
+                      (std::array<int, 2>{std::min(a, b), std::max(a, b)}))
                 << "face " << f << ", corner " << i
                 << ": faceEdges[f][i] is the edge from corner i to corner i + 1";
         }
@@ -153,7 +154,6 @@ TEST(Unit, Task3_FacePointsMatchOpenSubdiv) {
 
 // ---------------------------------------------------------------- Task 23.4: edge points
 
-
 TEST(Unit, Task4_SmoothEdgePointsMatchOpenSubdiv) {
     const char* hint = "A smooth edge's point averages four points: its two ends and the face "
                        "points of its two faces, not the ends alone (§23.3)";
@@ -169,7 +169,6 @@ TEST(Unit, Task4_SharpEdgePointsAreMidpoints) {
 }
 
 // ---------------------------------------------------------------- Task 23.5: vertex points
-
 
 // The tower's bottom ring has valence 3, its top ring 4 and its apex 5.
 TEST(Unit, Task5_SmoothVerticesOfValence3To5) {
@@ -240,13 +239,13 @@ TEST(Unit, Task6_CreasesAreCarried) {
 }
 
 // Faces: sum of corner counts after one step (the tower: 5 + 5 * 4 + 5 * 3 = 40), times 4 per
-// further step.
+// further step; 0 levels are the mesh itself.
 TEST(Unit, Task6_FaceCounts) {
     const ControlMesh tower = dataMesh("tower.obj");
-    EXPECT_EQ(refinedFaceCount(tower, 0), 11u) << "0 levels: the mesh's own 11 faces";
-    EXPECT_EQ(refinedFaceCount(tower, 1), 40u) << "a face with k corners makes k quads";
-    EXPECT_EQ(refinedFaceCount(tower, 3), 640u) << "each quad makes 4 at every later step";
-    EXPECT_EQ(refineUniform(tower, 2).faces.size(), 160u) << "refineUniform(tower, 2)";
+    EXPECT_EQ(refineUniform(tower, 0).faces, tower.faces) << "0 levels return the mesh";
+    EXPECT_EQ(refineUniform(tower, 1).faces.size(), 40u) << "a face with k corners makes k quads";
+    EXPECT_EQ(refineUniform(tower, 3).faces.size(), 640u)
+        << "each quad makes 4 at every later step: refineUniform repeats refine on its own result";
 }
 
 // ---------------------------------------------------------------- Task 23.7: limit positions
@@ -261,7 +260,6 @@ TEST(Unit, Task7_CubeCornerLimit) {
         << str(limit[7]) << ": the smooth limit weighs V by n^2, each neighbour by 4 and each "
         << "opposite vertex by 1, over n (n + 5) = 24 (§23.3)";
 }
-
 
 TEST(Unit, Task7_SmoothLimitMatchesOpenSubdiv) {
     const char* hint = "smooth: (n^2 V + 4 sum of neighbours + sum of opposite vertices) / "
@@ -286,7 +284,7 @@ const char* kPictureHint = "the picture differs where the surface does: check th
 
 TEST(Images, Task1_Patches) {
     cg::testing::expectMatchesReference(
-        "patches", meshPicture(tessellatePatches(examplePatches(), 8)),
+        "patches", meshPicture(tessellatePatches(examplePatches(), 8), 2 * kPictureSize),
         "the Bezier patches differ: check Unit.Task1_* (§23.2)");
 }
 
@@ -297,8 +295,7 @@ TEST(Images, Task6_Tower) {
 
 TEST(Images, Task6_CreasedCube) {
     cg::testing::expectMatchesReference(
-        "creased", meshPicture(toTriMesh(refineUniform(dataMesh("creased.obj"), 3))),
-        kPictureHint);
+        "creased", meshPicture(toTriMesh(refineUniform(dataMesh("creased.obj"), 3))), kPictureHint);
 }
 
 TEST(Images, Task6_Sheet) {
