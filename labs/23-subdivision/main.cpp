@@ -7,7 +7,7 @@
 //   tools/labs run 23-subdivision                      out/23-subdivision/*.png: five pictures
 //   tools/labs run 23-subdivision -- --levels 3        three steps instead of two
 //   tools/labs run 23-subdivision -- --mesh labs/23-subdivision/data/creased.obj
-//   tools/labs run 23-subdivision -- --study           also study.csv and study.png
+//   tools/labs run 23-subdivision -- --study           also study.csv, study.png, study_triangles.png
 // clang-format on
 #include "cg/cli.h"
 #include "cg/error.h"
@@ -80,7 +80,7 @@ std::size_t triangleCount(const ControlMesh& mesh) {
 void runStudy(const ControlMesh& control, const std::string& name, const fs::path& out,
               bool quiet) {
     cg::CsvTable csv({"level", "faces", "triangles", "seconds", "distance_to_limit"});
-    std::vector<double> seconds, distance;
+    std::vector<double> seconds, distance, triangles;
     if (!quiet)
         std::printf("\n%5s %9s %10s %12s %18s\n", "level", "faces", "triangles", "ms (median)",
                     "distance to limit");
@@ -94,6 +94,7 @@ void runStudy(const ControlMesh& control, const std::string& name, const fs::pat
                     cg::CsvTable::number(d)});
         seconds.push_back(s);
         distance.push_back(d);
+        triangles.push_back(double(triangleCount(fine)));
         if (!quiet)
             std::printf("%5d %9zu %10zu %12.3g %18.3g\n", level, fine.faces.size(),
                         triangleCount(fine), s * 1e3, d);
@@ -103,9 +104,15 @@ void runStudy(const ControlMesh& control, const std::string& name, const fs::pat
                         "largest vertex distance to the limit / box diagonal");
     plot.add("levels 1, 2, ... (left to right)", seconds, distance);
     plot.setLegendCorner(cg::Corner::TopRight);
+    cg::LogLogPlot size("The same levels: distance to the limit against the triangles drawn",
+                        "triangles", "largest vertex distance to the limit / box diagonal");
+    size.add("levels 1, 2, ... (left to right)", triangles, distance);
+    size.setLegendCorner(cg::Corner::TopRight);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    size.savePng((out / "study_triangles.png").string(), 800, 560);
+    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
+                (out / "study.png").c_str(), (out / "study_triangles.png").c_str());
 }
 
 } // namespace
@@ -174,7 +181,7 @@ int main(int argc, char** argv) {
                         std::max(levels, 1), distanceToLimit(fine));
         });
         if (flags.study)
-            tasks.attempt("study.csv and study.png", [&] {
+            tasks.attempt("study.csv, study.png and study_triangles.png", [&] {
                 runStudy(control, fs::path(meshFile).filename().string(), out, flags.quiet);
             });
         tasks.finish(); // exit code 2 naming what is left, once the pictures are written

@@ -1,7 +1,7 @@
 // Hidden variants of lab 23-subdivision (instructor only: left out of the student release).
 // Other control meshes, so that a submission tuned to the visible ones fails: a fan of valence
-// 7, a creased hexagonal tower, a ring (a closed quad mesh of genus 1 with a valence-6 vertex
-// strip), each held against OpenSubdiv as the visible tests are.
+// 7, a creased hexagonal tower with an apex of valence 6, a ring (a closed mesh of genus 1), each
+// held against OpenSubdiv as the visible tests are.
 #include "../support.h"
 
 using namespace subdiv;
@@ -34,8 +34,9 @@ ControlMesh hexTower() {
     return m;
 }
 
-// A torus of 8 x 4 quads, one ring of vertices pinched in: closed, no boundary, valence 4
-// everywhere but where two quads are merged into a pentagon-free split (a triangle pair).
+// A torus of 8 x 4 quads with one quad split into two triangles along a diagonal: closed, no
+// boundary; the diagonal's two ends have valence 5, and after one step the triangles' face
+// points have valence 3.
 ControlMesh ring() {
     ControlMesh m;
     const int nu = 8, nv = 4;
@@ -48,7 +49,7 @@ ControlMesh ring() {
     auto at = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) {
-            if (i == 3 && j == 1) { // one quad split in two triangles: valence 5 and 3 vertices
+            if (i == 3 && j == 1) { // the split quad
                 m.faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
                 m.faces.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
                 continue;
