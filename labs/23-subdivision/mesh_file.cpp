@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 namespace subdiv {
 
@@ -49,18 +50,13 @@ double number(std::istringstream& in, const std::string& path, int line) {
 // The surface checks, each naming the line of the face or crease at fault. Edges (from, to,
 // line) sorted: an undirected pair in three faces is not a surface; a directed pair written
 // twice is two faces that disagree about which side is out.
-void checkSurface(const ControlMesh& m, const std::vector<int>& faceLine,
-                  const std::vector<int>& creaseLine, const std::vector<int>& vertexLine,
-                  const std::string& path) {
-    std::vector<std::tuple<int, int, int>> directed, undirected;
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-        const std::vector<int>& face = m.faces[f];
-        for (std::size_t i = 0; i < face.size(); ++i) {
-            const int a = face[i], b = face[(i + 1) % face.size()];
-            directed.emplace_back(a, b, faceLine[f]);
-            undirected.emplace_back(std::min(a, b), std::max(a, b), faceLine[f]);
-        }
-    }
+using Sides = std::vector<std::tuple<int, int, int>>; // (from, to, line of the face)
+
+void checkSurface(const ControlMesh& m, Sides directed, const std::vector<int>& creaseLine,
+                  const std::vector<int>& vertexLine, const std::string& path) {
+    Sides undirected;
+    for (const auto& [from, to, line] : directed)
+        undirected.emplace_back(std::min(from, to), std::max(from, to), line);
     std::sort(directed.begin(), directed.end());
     std::sort(undirected.begin(), undirected.end());
     auto edgeName = [](int a, int b) {
@@ -107,7 +103,8 @@ ControlMesh readControlMesh(const std::string& path) {
     std::ifstream file(path);
     if (!file) throw cg::InputError(path + ": cannot open the control-mesh file");
     ControlMesh m;
-    std::vector<int> faceLine, creaseLine, vertexLine;
+    std::vector<int> creaseLine, vertexLine;
+    Sides sides;
     std::string text;
     int line = 0;
     while (std::getline(file, text)) {
@@ -139,8 +136,12 @@ ControlMesh readControlMesh(const std::string& path) {
                 throw cg::InputError(path, line,
                                      "a face needs 3 or more vertices, not " +
                                          std::to_string(face.size()));
+            int previous = face.back(); // the side into each corner, the last corner's first
+            for (int corner : face) {
+                sides.emplace_back(previous, corner, line);
+                previous = corner;
+            }
             m.faces.push_back(face);
-            faceLine.push_back(line);
         } else if (key == "crease") {
             std::string a, b, extra;
             if (!(in >> a >> b) || (in >> extra))
@@ -159,7 +160,7 @@ ControlMesh readControlMesh(const std::string& path) {
         }
     }
     if (m.faces.empty()) throw cg::InputError(path, line, "no faces");
-    checkSurface(m, faceLine, creaseLine, vertexLine, path);
+    checkSurface(m, std::move(sides), creaseLine, vertexLine, path);
     return m;
 }
 
