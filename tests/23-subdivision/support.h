@@ -10,9 +10,6 @@
 #include "pictures.h"
 #include "subdivision.h"
 
-#include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -28,8 +25,6 @@ namespace sdtest {
 
 using subdiv::ControlMesh;
 using subdiv::Point;
-namespace Far = OpenSubdiv::Far;
-namespace Sdc = OpenSubdiv::Sdc;
 
 // The published tolerance: 1e-5 of the mesh's bounding-box diagonal.
 constexpr double kTolerance = 1e-5;
@@ -129,98 +124,30 @@ inline std::vector<Point> testFacePoints(const ControlMesh& m) {
 
 // ---------------------------------------------------------------- OpenSubdiv
 
-struct OsdVertex {
-    double p[3] = {0, 0, 0};
-    void Clear() { p[0] = p[1] = p[2] = 0; }
-    void AddWithWeight(const OsdVertex& s, double w) {
-        p[0] += w * s.p[0];
-        p[1] += w * s.p[1];
-        p[2] += w * s.p[2];
-    }
-    Point point() const { return {p[0], p[1], p[2]}; }
-};
+// The mesh refined `levels` times by OpenSubdiv (osd_reference_test.cpp, the one file that
+// includes its headers); child vertices ordered faces first, then edges, then vertices
+// (UniformOptions::orderVerticesFromFacesFirst), so level L + 1's vertex f is face f's point,
+// nF + e edge e's, nF + nE + v vertex v's.
+class OsdRefinement {
+public:
+    OsdRefinement(const ControlMesh& mesh, int levels);
+    ~OsdRefinement();
+    OsdRefinement(const OsdRefinement&) = delete;
+    OsdRefinement& operator=(const OsdRefinement&) = delete;
 
-// The mesh refined `levels` times by OpenSubdiv; child vertices ordered faces first, then
-// edges, then vertices (UniformOptions::orderVerticesFromFacesFirst), so level L + 1's vertex
-// f is face f's point, nF + e edge e's, nF + nE + v vertex v's.
-struct OsdRefinement {
-    std::unique_ptr<Far::TopologyRefiner> refiner;
-    std::vector<std::vector<OsdVertex>> levels; // positions per level, 0 the control mesh
-    std::vector<OsdVertex> limit;               // the limit positions of the last level
-
-    const Far::TopologyLevel& level(int k) const { return refiner->GetLevel(k); }
-    std::vector<Point> positions(int k) const {
-        std::vector<Point> out;
-        for (const OsdVertex& v : levels[std::size_t(k)])
-            out.push_back(v.point());
-        return out;
-    }
-    std::vector<Point> limitPoints() const {
-        std::vector<Point> out;
-        for (const OsdVertex& v : limit)
-            out.push_back(v.point());
-        return out;
-    }
+    std::vector<Point> positions(int level) const; // 0: the control mesh
+    std::vector<Point> limitPoints() const;        // of the last level's vertices
     // Level k as a ControlMesh: positions, faces, and its infinitely sharp interior edges.
-    ControlMesh mesh(int k) const {
-        const Far::TopologyLevel& l = level(k);
-        ControlMesh m;
-        m.positions = positions(k);
-        for (int f = 0; f < l.GetNumFaces(); ++f) {
-            const auto fv = l.GetFaceVertices(f);
-            m.faces.emplace_back(fv.begin(), fv.end());
-        }
-        for (int e = 0; e < l.GetNumEdges(); ++e)
-            if (l.GetEdgeSharpness(e) >= Sdc::Crease::SHARPNESS_INFINITE &&
-                l.GetEdgeFaces(e).size() == 2)
-                m.creases.push_back({l.GetEdgeVertices(e)[0], l.GetEdgeVertices(e)[1]});
-        return m;
-    }
-};
+    ControlMesh mesh(int level) const;
+    int faceCount(int level) const;
+    int edgeCount(int level) const;
+    int findEdge(int level, int a, int b) const; // OpenSubdiv's index of the edge a-b
+    int valence(int level, int vertex) const;
 
-inline OsdRefinement osdRefine(const ControlMesh& m, int levels) {
-    std::vector<int> counts, indices, creasePairs;
-    for (const std::vector<int>& face : m.faces) {
-        counts.push_back(int(face.size()));
-        indices.insert(indices.end(), face.begin(), face.end());
-    }
-    for (const auto& c : m.creases) {
-        creasePairs.push_back(c[0]);
-        creasePairs.push_back(c[1]);
-    }
-    std::vector<float> creaseWeights(m.creases.size(), Sdc::Crease::SHARPNESS_INFINITE);
-    Far::TopologyDescriptor desc;
-    desc.numVertices = int(m.positions.size());
-    desc.numFaces = int(m.faces.size());
-    desc.numVertsPerFace = counts.data();
-    desc.vertIndicesPerFace = indices.data();
-    desc.numCreases = int(m.creases.size());
-    desc.creaseVertexIndexPairs = creasePairs.data();
-    desc.creaseWeights = creaseWeights.data();
-    Sdc::Options sdc;
-    sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    OsdRefinement r;
-    r.refiner.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
-    if (!r.refiner) throw std::runtime_error("OpenSubdiv refused the test's mesh");
-    Far::TopologyRefiner::UniformOptions uniform(levels);
-    uniform.orderVerticesFromFacesFirst = true;
-    uniform.fullTopologyInLastLevel = true;
-    if (levels > 0) r.refiner->RefineUniform(uniform);
-    r.levels.resize(std::size_t(levels) + 1);
-    for (const Point& p : m.positions)
-        r.levels[0].push_back({{p.x, p.y, p.z}});
-    Far::PrimvarRefinerReal<double> primvar(*r.refiner);
-    for (int k = 1; k <= levels; ++k) {
-        r.levels[std::size_t(k)].resize(std::size_t(r.level(k).GetNumVertices()));
-        OsdVertex* dst = r.levels[std::size_t(k)].data();
-        primvar.Interpolate(k, r.levels[std::size_t(k) - 1].data(), dst);
-    }
-    r.limit.resize(r.levels.back().size());
-    OsdVertex* dst = r.limit.data();
-    primvar.Limit(r.levels.back().data(), dst);
-    return r;
-}
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 // ---------------------------------------------------------------- comparisons
 
@@ -244,7 +171,6 @@ inline std::string faceKey(std::vector<int> face) {
 inline VertexMap nextMap(const ControlMesh& coarse, const VertexMap& map, const ControlMesh& fine,
                          const OsdRefinement& osd, int level) {
     VertexMap next;
-    const Far::TopologyLevel& l = osd.level(level);
     const std::vector<TestEdge> edges = testEdges(coarse);
     const std::size_t nF = coarse.faces.size(), nE = edges.size(), nV = coarse.positions.size();
     if (fine.positions.size() != nF + nE + nV) {
@@ -254,10 +180,9 @@ inline VertexMap nextMap(const ControlMesh& coarse, const VertexMap& map, const 
         return next;
     }
     std::map<std::string, int> osdFace;
-    for (int f = 0; f < l.GetNumFaces(); ++f) {
-        const auto fv = l.GetFaceVertices(f);
-        osdFace[faceKey(std::vector<int>(fv.begin(), fv.end()))] = f;
-    }
+    const ControlMesh osdMesh = osd.mesh(level);
+    for (std::size_t f = 0; f < osdMesh.faces.size(); ++f)
+        osdFace[faceKey(osdMesh.faces[f])] = int(f);
     next.toOsd.assign(fine.positions.size(), -1);
     for (std::size_t f = 0; f < nF; ++f) {
         std::vector<int> mapped;
@@ -272,12 +197,12 @@ inline VertexMap nextMap(const ControlMesh& coarse, const VertexMap& map, const 
         next.toOsd[f] = it->second;
     }
     for (std::size_t e = 0; e < nE; ++e) {
-        const int oe =
-            l.FindEdge(map.toOsd[std::size_t(edges[e].a)], map.toOsd[std::size_t(edges[e].b)]);
-        next.toOsd[nF + e] = int(l.GetNumFaces()) + oe;
+        const int oe = osd.findEdge(level, map.toOsd[std::size_t(edges[e].a)],
+                                    map.toOsd[std::size_t(edges[e].b)]);
+        next.toOsd[nF + e] = osd.faceCount(level) + oe;
     }
     for (std::size_t v = 0; v < nV; ++v)
-        next.toOsd[nF + nE + v] = int(l.GetNumFaces() + l.GetNumEdges()) + map.toOsd[v];
+        next.toOsd[nF + nE + v] = osd.faceCount(level) + osd.edgeCount(level) + map.toOsd[v];
     return next;
 }
 
@@ -333,7 +258,7 @@ inline const char* kRefineHint =
 // Your `levels` steps against OpenSubdiv's, level by level.
 inline void expectRefinementMatches(const ControlMesh& control, int levels,
                                     const std::string& name) {
-    const OsdRefinement osd = osdRefine(control, levels);
+    const OsdRefinement osd(control, levels);
     ControlMesh mesh = control;
     VertexMap map = identityMap(control);
     for (int k = 1; k <= levels; ++k) {
@@ -354,13 +279,13 @@ inline void expectRefinementMatches(const ControlMesh& control, int levels,
 
 inline void expectEdgePoints(const ControlMesh& m, const std::string& name,
                              const std::string& hint) {
-    const OsdRefinement osd = osdRefine(m, 1);
+    const OsdRefinement osd(m, 1);
     const subdiv::EdgeTable table = testEdgeTable(m);
     const std::vector<Point> got = subdiv::edgePoints(m, table, testFacePoints(m));
     ASSERT_EQ(got.size(), table.edges.size()) << name << ": one edge point per edge";
     std::vector<int> toOsd;
     for (const subdiv::Edge& e : table.edges)
-        toOsd.push_back(int(m.faces.size()) + osd.level(0).FindEdge(e.v[0], e.v[1]));
+        toOsd.push_back(int(m.faces.size()) + osd.findEdge(0, e.v[0], e.v[1]));
     const Difference d = difference(got, osd.positions(1), toOsd);
     const subdiv::Edge& e = table.edges[d.where];
     EXPECT_LT(d.worst, kTolerance)
@@ -370,29 +295,28 @@ inline void expectEdgePoints(const ControlMesh& m, const std::string& name,
 
 inline void expectVertexPoints(const ControlMesh& m, const std::string& name,
                                const std::string& hint) {
-    const OsdRefinement osd = osdRefine(m, 1);
-    const std::size_t base = m.faces.size() + std::size_t(osd.level(0).GetNumEdges());
+    const OsdRefinement osd(m, 1);
+    const std::size_t base = m.faces.size() + std::size_t(osd.edgeCount(0));
     const std::vector<Point> got = subdiv::vertexPoints(m, testEdgeTable(m), testFacePoints(m));
     ASSERT_EQ(got.size(), m.positions.size()) << name << ": one vertex point per vertex";
     const Difference d = difference(got, osd.positions(1), iota(got.size(), int(base)));
     EXPECT_LT(d.worst, kTolerance)
-        << name << ": vertex " << d.where << " (valence "
-        << osd.level(0).GetVertexEdges(int(d.where)).size() << ") moves to " << str(got[d.where])
-        << ", OpenSubdiv's to " << str(osd.positions(1)[base + d.where]) << ". " << hint;
+        << name << ": vertex " << d.where << " (valence " << osd.valence(0, int(d.where))
+        << ") moves to " << str(got[d.where]) << ", OpenSubdiv's to "
+        << str(osd.positions(1)[base + d.where]) << ". " << hint;
 }
 
 inline void expectLimit(const ControlMesh& control, int levels, const std::string& name,
                         const std::string& hint) {
-    const OsdRefinement osd = osdRefine(control, levels);
+    const OsdRefinement osd(control, levels);
     const ControlMesh m = osd.mesh(levels);
     const std::vector<Point> got = subdiv::limitPositions(m);
     ASSERT_EQ(got.size(), m.positions.size()) << name;
     const Difference d = difference(got, osd.limitPoints(), iota(got.size()));
     EXPECT_LT(d.worst, kTolerance)
         << name << " after " << levels << " steps: vertex " << d.where << " (valence "
-        << osd.level(levels).GetVertexEdges(int(d.where)).size() << ") has its limit at "
-        << str(got[d.where]) << ", OpenSubdiv's at " << str(osd.limitPoints()[d.where]) << ". "
-        << hint;
+        << osd.valence(levels, int(d.where)) << ") has its limit at " << str(got[d.where])
+        << ", OpenSubdiv's at " << str(osd.limitPoints()[d.where]) << ". " << hint;
 }
 
 } // namespace sdtest

@@ -141,7 +141,7 @@ TEST(Unit, Task2_BoundariesAndCreasesAreSharp) {
 TEST(Unit, Task3_FacePointsMatchOpenSubdiv) {
     for (const char* name : {"tower.obj", "cube.obj"}) {
         const ControlMesh m = dataMesh(name);
-        const OsdRefinement osd = osdRefine(m, 1);
+        const OsdRefinement osd(m, 1);
         const std::vector<Point> got = facePoints(m);
         ASSERT_EQ(got.size(), m.faces.size()) << name << ": one face point per face";
         const Difference d = difference(got, osd.positions(1), iota(got.size()));
