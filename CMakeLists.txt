@@ -220,6 +220,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/23-subdivision)
         TEST_LIBS cg_opensubdiv
         BENCHMARK benchmark.cpp
         BENCHMARK_LIBS cg_opensubdiv
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST refined.png --width 240
         PICTURE refined.png)
 endif()
 

@@ -6,11 +6,13 @@
 // clang-format off
 //   tools/labs run 23-subdivision                      out/23-subdivision/*.png: five pictures
 //   tools/labs run 23-subdivision -- --levels 3        three steps instead of two
+//   tools/labs run 23-subdivision -- --window --width 480   a window with a level slider
 //   tools/labs run 23-subdivision -- --mesh labs/23-subdivision/data/creased.obj
 //   tools/labs run 23-subdivision -- --study           also study.csv, study.png, study_triangles.png
 // clang-format on
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/gl_live.h"
 #include "cg/plot.h"
 #include "cg/task_survey.h"
 #include "cg/timing.h"
@@ -18,12 +20,15 @@
 #include "pictures.h"
 #include "subdivision.h"
 
+#include <epoxy/gl.h>
 #include <glm/geometric.hpp>
+#include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +40,7 @@ namespace {
 
 constexpr int kMaxLevels = 12; // --levels: the face budget (kMaxFaces) refuses well before this
 constexpr int kStudyLevels = 6;
+constexpr int kWindowLevels = 6; // the window's slider; past the budget it stops earlier
 
 // Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
 // draws what the written tasks allow and names the rest.
@@ -75,6 +81,34 @@ std::size_t triangleCount(const ControlMesh& mesh) {
     for (const std::vector<int>& face : mesh.faces)
         n += face.size() - 2;
     return n;
+}
+
+// Copies a picture (linear RGB, row 0 at the top) into the window's render target: through an
+// RGBA float texture (RGB32F need not be renderable in GL 3.3) attached to a framebuffer of its
+// own, flipped to GL's bottom-up rows by the blit.
+void blitPicture(const cg::Image& picture, const cg::gl::RenderTarget& target) {
+    std::vector<float> rgba(std::size_t(picture.width) * std::size_t(picture.height) * 4, 1.0f);
+    for (int y = 0; y < picture.height; ++y)
+        for (int x = 0; x < picture.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                rgba[(std::size_t(y) * std::size_t(picture.width) + std::size_t(x)) * 4 +
+                     std::size_t(c)] = picture.pixel(x, y)[c];
+    GLuint texture = 0, framebuffer = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, picture.width, picture.height, 0, GL_RGBA, GL_FLOAT,
+                 rgba.data());
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
+    const GLenum colour = GL_COLOR_ATTACHMENT0; // not the id buffer: floats cannot blit into it
+    glDrawBuffers(1, &colour);
+    glBlitFramebuffer(0, 0, picture.width, picture.height, 0, target.height(), target.width(), 0,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glDeleteFramebuffers(1, &framebuffer);
+    target.bind(); // its draw buffers as they were
+    glDeleteTextures(1, &texture);
 }
 
 void runStudy(const ControlMesh& control, const std::string& name, const fs::path& out,
@@ -121,7 +155,8 @@ int main(int argc, char** argv) {
     CLI::App app("Bezier patches and Catmull-Clark subdivision surfaces (book chapter 23)",
                  "23-subdivision");
     cg::CommonFlags flags;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kStudy | cg::kQuiet);
+    flags.width = kPictureSize;
+    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kWindow | cg::kStudy | cg::kQuiet);
     std::string meshFile = std::string(CG_LAB_DATA_DIR) + "/tower.obj";
     int levels = 2;
     app.add_option("--mesh", meshFile, "Control mesh: v, f and crease lines (mesh_file.h)");
@@ -144,27 +179,68 @@ int main(int argc, char** argv) {
             std::optional<cg::Image> image;
         };
         std::vector<Picture> pictures = {
-            {"control.png", [&] { return meshPicture(toTriMesh(control)); }, {}},
+            {"control.png", [&] { return meshPicture(toTriMesh(control), flags.width); }, {}},
             {"patches.png",
-             [] { return meshPicture(tessellatePatches(examplePatches(), 8), 2 * kPictureSize); },
+             [&] { return meshPicture(tessellatePatches(examplePatches(), 8), 2 * flags.width); },
              {}},
             {"refined.png",
-             [&] { return meshPicture(toTriMesh(refineUniform(control, levels))); },
+             [&] { return meshPicture(toTriMesh(refineUniform(control, levels)), flags.width); },
              {}},
             {"levels.png",
              [&] {
                  std::vector<cg::Image> panels;
                  for (int k = 0; k <= 3; ++k)
-                     panels.push_back(meshPicture(toTriMesh(refineUniform(control, k))));
+                     panels.push_back(
+                         meshPicture(toTriMesh(refineUniform(control, k)), flags.width));
                  return sideBySide(panels);
              },
              {}},
             {"limit.png",
-             [&] { return meshPicture(toTriMesh(limitMesh(control, std::max(levels, 1)))); },
+             [&] {
+                 return meshPicture(toTriMesh(limitMesh(control, std::max(levels, 1))),
+                                    flags.width);
+             },
              {}},
         };
         for (Picture& p : pictures)
             tasks.attempt(p.name, [&] { p.image = p.make(); });
+        // The window: the refined mesh (refined.png at first), a level slider and, once Task 23.7
+        // is written, the limit positions.
+        if (flags.window && pictures[2].image) {
+            const bool canLimit = bool(pictures[4].image);
+            int shown = levels, most = 0;
+            while (most < kWindowLevels && refinedFaceCount(control, most + 1) <= kMaxFaces)
+                ++most;
+            shown = std::min(shown, std::max(most, levels));
+            bool limit = false;
+            std::map<std::pair<int, bool>, cg::Image> seen = {
+                {{levels, false}, *pictures[2].image}};
+            cg::gl::runLiveWindow(
+                "23-subdivision: Catmull-Clark levels", flags.width, flags.width, [&] {
+                    cg::gl::LiveLab lab;
+                    lab.draw = [&](const cg::gl::RenderTarget& target, const cg::gl::LiveInput&) {
+                        auto it = seen.find({shown, limit});
+                        if (it == seen.end()) {
+                            const ControlMesh m = limit ? limitMesh(control, std::max(shown, 1))
+                                                        : refineUniform(control, shown);
+                            it = seen.emplace(std::make_pair(shown, limit),
+                                              meshPicture(toTriMesh(m), flags.width))
+                                     .first;
+                        }
+                        blitPicture(it->second, target);
+                    };
+                    lab.controls = [&] {
+                        ImGui::SliderInt("level", &shown, 0, std::max(most, levels));
+                        if (canLimit) ImGui::Checkbox("limit positions", &limit);
+                    };
+                    lab.status = [&] {
+                        return std::to_string(refinedFaceCount(control, shown)) + " faces";
+                    };
+                    return lab;
+                });
+        } else if (flags.window) {
+            tasks.skip("the window", {"23.2", "23.3", "23.4", "23.5", "23.6"});
+        }
         const fs::path out(flags.out);
         fs::create_directories(out);
         for (const Picture& p : pictures) {
