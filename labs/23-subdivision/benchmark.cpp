@@ -1,7 +1,7 @@
 // Lab 23 benchmark (not a test): your uniform Catmull-Clark refinement against OpenSubdiv's
 // (Far::TopologyRefiner::RefineUniform, then Far::PrimvarRefiner::Interpolate level by level),
 // on the tower of data/tower.obj, levels 3 to 6; faces made per second, one thread.
-//   tools/labs build lab23_solution_benchmark && build/bin/23-subdivision-solution-benchmark
+//   tools/labs build lab23_benchmark && build/bin/23-subdivision-benchmark
 #include "mesh_file.h"
 #include "subdivision.h"
 
