@@ -7,22 +7,17 @@ using namespace subdiv;
 using namespace sdtest;
 using cg::testing::expectRefused;
 
-namespace {
-const char* kValenceHint = "an extraordinary vertex of valence n moves to (Q + 2R + (n - 3) V) / "
-                           "n, with n its own edge count, never a fixed 4 (§23.3)";
-}
-
 // ---------------------------------------------------------------- valence
 
 // Guards against weights written for valence 4 only: every cube vertex has valence 3, where
 // (n - 3) V vanishes and V is carried by R alone.
 TEST(Extremes, Task5_ValenceThree) {
-    expectVertexPoints(dataMesh("cube.obj"), "cube.obj", kValenceHint);
+    expectVertexPoints(dataMesh("cube.obj"), "cube.obj");
 }
 
 // Guards against a valence table that stops short, or weights that go negative: valence 12.
 TEST(Extremes, Task5_ValenceTwelve) {
-    expectVertexPoints(fan(12), "a fan of 12 quads", kValenceHint);
+    expectVertexPoints(fan(12), "a fan of 12 quads");
 }
 
 TEST(Extremes, Task6_ValenceTwelveTwoSteps) {
@@ -30,8 +25,7 @@ TEST(Extremes, Task6_ValenceTwelveTwoSteps) {
 }
 
 TEST(Extremes, Task7_ValenceTwelveLimit) {
-    expectLimit(fan(12), 1, "a fan of 12 quads",
-                "smooth limit weights: n^2, 4 and 1 over n (n + 5), with n = 12 here (§23.3)");
+    expectLimit(fan(12), 1, "a fan of 12 quads");
 }
 
 // Guards against the 5-valent and 3-valent vertices that one step makes inside a pentagon and a
@@ -75,8 +69,7 @@ TEST(Extremes, Task5_ThreeCreasesMakeACorner) {
     for (const TestEdge& e : testEdges(dataMesh("cube.obj")))
         all.push_back({e.a, e.b});
     const ControlMesh m = cubeWith(all);
-    expectVertexPoints(m, "the cube with every edge sharp",
-                       "three or more sharp edges make a corner, which stays (§23.3)");
+    expectVertexPoints(m, "the cube with every edge sharp");
     expectRefinementMatches(m, 2, "the cube with every edge sharp");
 }
 

@@ -121,8 +121,4 @@ int OsdRefinement::findEdge(int level, int a, int b) const {
     return impl_->refiner->GetLevel(level).FindEdge(a, b);
 }
 
-int OsdRefinement::valence(int level, int vertex) const {
-    return impl_->refiner->GetLevel(level).GetVertexEdges(vertex).size();
-}
-
 } // namespace sdtest

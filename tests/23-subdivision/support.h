@@ -142,7 +142,6 @@ public:
     int faceCount(int level) const;
     int edgeCount(int level) const;
     int findEdge(int level, int a, int b) const; // OpenSubdiv's index of the edge a-b
-    int valence(int level, int vertex) const;
 
 private:
     struct Impl;
@@ -277,8 +276,37 @@ inline void expectRefinementMatches(const ControlMesh& control, int levels,
     }
 }
 
-inline void expectEdgePoints(const ControlMesh& m, const std::string& name,
-                             const std::string& hint) {
+// What the rules of subdivision.h make of vertex v of m, from the tests' own edge table: its
+// kind and the rule that moves it, for the failure message (the hint follows the evidence).
+inline std::string vertexRule(const ControlMesh& m, int v, bool limit) {
+    int edges = 0, sharp = 0, faces = 0;
+    for (const subdiv::Edge& e : testEdgeTable(m).edges)
+        if (e.v[0] == v || e.v[1] == v) {
+            ++edges;
+            sharp += e.sharp;
+        }
+    for (const std::vector<int>& f : m.faces)
+        faces += int(std::count(f.begin(), f.end(), v));
+    const std::string what = "valence " + std::to_string(edges) + ", " + std::to_string(sharp) +
+                             " sharp edge" + (sharp == 1 ? "" : "s") + ", " +
+                             std::to_string(faces) + " face" + (faces == 1 ? "" : "s");
+    if (sharp >= 3 || faces == 1)
+        return what + "): a corner (three or more sharp edges, or in one face only), which " +
+               "stays where it is (§23.3)";
+    if (sharp == 2)
+        return what + (limit ? "): a crease vertex, whose limit is (A + 4V + B) / 6 along its "
+                               "two sharp edges (§23.3)"
+                             : "): a crease or boundary vertex, which moves to (A + 6V + B) / 8 "
+                               "along its two sharp edges (§23.3)");
+    const std::string dart = sharp == 1 ? " (one sharp edge, a dart, follows the smooth rule)" : "";
+    return what + "): a smooth vertex" + dart +
+           (limit ? ", whose limit weighs V by n^2, each neighbour by 4 and each opposite "
+                    "vertex by 1, over n (n + 5) (§23.3)"
+                  : ", which moves to (Q + 2R + (n - 3) V) / n, with n its own edge count: Q "
+                    "the average of its face points, R of its edges' midpoints (§23.3)");
+}
+
+inline void expectEdgePoints(const ControlMesh& m, const std::string& name) {
     const OsdRefinement osd(m, 1);
     const subdiv::EdgeTable table = testEdgeTable(m);
     const std::vector<Point> got = subdiv::edgePoints(m, table, testFacePoints(m));
@@ -289,34 +317,36 @@ inline void expectEdgePoints(const ControlMesh& m, const std::string& name,
     const Difference d = difference(got, osd.positions(1), toOsd);
     const subdiv::Edge& e = table.edges[d.where];
     EXPECT_LT(d.worst, kTolerance)
-        << name << ": the edge point of " << e.v[0] << "-" << e.v[1]
-        << (e.sharp ? " (sharp)" : " (smooth)") << " is " << str(got[d.where]) << ". " << hint;
+        << name << ": the edge point of " << e.v[0] << "-" << e.v[1] << " is " << str(got[d.where])
+        << ", OpenSubdiv's " << str(osd.positions(1)[std::size_t(toOsd[d.where])]) << ". "
+        << (e.sharp ? "The edge is sharp (a boundary, or a crease): its point is the midpoint of "
+                      "its ends; only smooth edges take in the face points (§23.3)"
+                    : "The edge is smooth: its point averages four points, its two ends and the "
+                      "face points of its two faces, not the ends alone (§23.3)");
 }
 
-inline void expectVertexPoints(const ControlMesh& m, const std::string& name,
-                               const std::string& hint) {
+inline void expectVertexPoints(const ControlMesh& m, const std::string& name) {
     const OsdRefinement osd(m, 1);
     const std::size_t base = m.faces.size() + std::size_t(osd.edgeCount(0));
     const std::vector<Point> got = subdiv::vertexPoints(m, testEdgeTable(m), testFacePoints(m));
     ASSERT_EQ(got.size(), m.positions.size()) << name << ": one vertex point per vertex";
     const Difference d = difference(got, osd.positions(1), iota(got.size(), int(base)));
     EXPECT_LT(d.worst, kTolerance)
-        << name << ": vertex " << d.where << " (valence " << osd.valence(0, int(d.where))
-        << ") moves to " << str(got[d.where]) << ", OpenSubdiv's to "
-        << str(osd.positions(1)[base + d.where]) << ". " << hint;
+        << name << ": vertex " << d.where << " moves to " << str(got[d.where])
+        << ", OpenSubdiv's to " << str(osd.positions(1)[base + d.where]) << ". It is vertex "
+        << d.where << " (" << vertexRule(m, int(d.where), false);
 }
 
-inline void expectLimit(const ControlMesh& control, int levels, const std::string& name,
-                        const std::string& hint) {
+inline void expectLimit(const ControlMesh& control, int levels, const std::string& name) {
     const OsdRefinement osd(control, levels);
     const ControlMesh m = osd.mesh(levels);
     const std::vector<Point> got = subdiv::limitPositions(m);
     ASSERT_EQ(got.size(), m.positions.size()) << name;
     const Difference d = difference(got, osd.limitPoints(), iota(got.size()));
     EXPECT_LT(d.worst, kTolerance)
-        << name << " after " << levels << " steps: vertex " << d.where << " (valence "
-        << osd.valence(levels, int(d.where)) << ") has its limit at " << str(got[d.where])
-        << ", OpenSubdiv's at " << str(osd.limitPoints()[d.where]) << ". " << hint;
+        << name << " after " << levels << " steps: vertex " << d.where << " has its limit at "
+        << str(got[d.where]) << ", OpenSubdiv's at " << str(osd.limitPoints()[d.where])
+        << ". It is vertex " << d.where << " (" << vertexRule(m, int(d.where), true);
 }
 
 } // namespace sdtest

@@ -155,40 +155,30 @@ TEST(Unit, Task3_FacePointsMatchOpenSubdiv) {
 // ---------------------------------------------------------------- Task 23.4: edge points
 
 TEST(Unit, Task4_SmoothEdgePointsMatchOpenSubdiv) {
-    const char* hint = "A smooth edge's point averages four points: its two ends and the face "
-                       "points of its two faces, not the ends alone (§23.3)";
-    expectEdgePoints(dataMesh("cube.obj"), "cube.obj", hint);
-    expectEdgePoints(dataMesh("tower.obj"), "tower.obj", hint);
+    expectEdgePoints(dataMesh("cube.obj"), "cube.obj");
+    expectEdgePoints(dataMesh("tower.obj"), "tower.obj");
 }
 
 TEST(Unit, Task4_SharpEdgePointsAreMidpoints) {
-    const char* hint = "A sharp edge (a boundary, or a crease) keeps its point at the midpoint of "
-                       "its ends; only smooth edges take in the face points (§23.3)";
-    expectEdgePoints(dataMesh("sheet.obj"), "sheet.obj", hint);
-    expectEdgePoints(dataMesh("creased.obj"), "creased.obj", hint);
+    expectEdgePoints(dataMesh("sheet.obj"), "sheet.obj");
+    expectEdgePoints(dataMesh("creased.obj"), "creased.obj");
 }
 
 // ---------------------------------------------------------------- Task 23.5: vertex points
 
 // The tower's bottom ring has valence 3, its top ring 4 and its apex 5.
 TEST(Unit, Task5_SmoothVerticesOfValence3To5) {
-    expectVertexPoints(dataMesh("tower.obj"), "tower.obj",
-                       "A smooth vertex of valence n moves to (Q + 2R + (n - 3) V) / n: Q the "
-                       "average of its face points, R of its edges' midpoints (§23.3)");
+    expectVertexPoints(dataMesh("tower.obj"), "tower.obj");
 }
 
 TEST(Unit, Task5_CreaseAndBoundaryVertices) {
-    const char* hint = "A vertex with two sharp edges moves to (A + 6V + B) / 8 along them; with "
-                       "three or more, or in one face only, it stays (§23.3)";
-    expectVertexPoints(dataMesh("creased.obj"), "creased.obj", hint);
-    expectVertexPoints(dataMesh("sheet.obj"), "sheet.obj", hint);
+    expectVertexPoints(dataMesh("creased.obj"), "creased.obj");
+    expectVertexPoints(dataMesh("sheet.obj"), "sheet.obj");
 }
 
 // One crease edge alone: its two ends are darts, which move by the smooth rule.
 TEST(Unit, Task5_DartsMoveSmoothly) {
-    expectVertexPoints(cubeWith({{3, 7}}), "the cube with one sharp edge",
-                       "A vertex with one sharp edge (a dart) follows the smooth rule; only two "
-                       "or more sharp edges change it (§23.3)");
+    expectVertexPoints(cubeWith({{3, 7}}), "the cube with one sharp edge");
 }
 
 // ---------------------------------------------------------------- Task 23.6: refinement
@@ -262,17 +252,14 @@ TEST(Unit, Task7_CubeCornerLimit) {
 }
 
 TEST(Unit, Task7_SmoothLimitMatchesOpenSubdiv) {
-    const char* hint = "smooth: (n^2 V + 4 sum of neighbours + sum of opposite vertices) / "
-                       "(n (n + 5)) (§23.3)";
-    expectLimit(dataMesh("cube.obj"), 0, "cube.obj", hint);
-    expectLimit(dataMesh("tower.obj"), 1, "tower.obj", hint);
-    expectLimit(dataMesh("tower.obj"), 2, "tower.obj", hint);
+    expectLimit(dataMesh("cube.obj"), 0, "cube.obj");
+    expectLimit(dataMesh("tower.obj"), 1, "tower.obj");
+    expectLimit(dataMesh("tower.obj"), 2, "tower.obj");
 }
 
 TEST(Unit, Task7_CreaseAndCornerLimitMatchOpenSubdiv) {
-    const char* hint = "two sharp edges: (A + 4V + B) / 6; a corner stays at V (§23.3)";
-    expectLimit(dataMesh("creased.obj"), 1, "creased.obj", hint);
-    expectLimit(dataMesh("sheet.obj"), 1, "sheet.obj", hint);
+    expectLimit(dataMesh("creased.obj"), 1, "creased.obj");
+    expectLimit(dataMesh("sheet.obj"), 1, "sheet.obj");
 }
 
 // ---------------------------------------------------------------- pictures

@@ -62,10 +62,9 @@ ControlMesh ring() {
 } // namespace
 
 TEST(Hidden, Task5_OtherValences) {
-    expectVertexPoints(fan(7), "a fan of 7 quads", "the smooth rule at valence 7 (§23.3)");
-    expectVertexPoints(hexTower(), "a creased hexagonal tower",
-                       "the smooth rule at valence 6, the crease rule on the rim (§23.3)");
-    expectVertexPoints(ring(), "a ring with one split quad", "valences 3 to 5, closed (§23.3)");
+    expectVertexPoints(fan(7), "a fan of 7 quads");
+    expectVertexPoints(hexTower(), "a creased hexagonal tower");
+    expectVertexPoints(ring(), "a ring with one split quad");
 }
 
 TEST(Hidden, Task6_OtherMeshes) {
@@ -81,7 +80,7 @@ TEST(Hidden, Task6_HexTowerPicture) {
 }
 
 TEST(Hidden, Task7_OtherMeshes) {
-    expectLimit(fan(7), 1, "a fan of 7 quads", "smooth limit at valence 7 (§23.3)");
-    expectLimit(hexTower(), 1, "a creased hexagonal tower", "crease and smooth limits (§23.3)");
-    expectLimit(ring(), 1, "a ring with one split quad", "smooth limits (§23.3)");
+    expectLimit(fan(7), 1, "a fan of 7 quads");
+    expectLimit(hexTower(), 1, "a creased hexagonal tower");
+    expectLimit(ring(), 1, "a ring with one split quad");
 }
