@@ -117,7 +117,8 @@ set_target_properties(cg_pch_lab PROPERTIES CXX_COMPILER_LAUNCHER "")
 
 function(cg_add_lab id)
     cmake_parse_arguments(LAB "" "TITLE;HEADER;PICTURE;MUST_NOT_COMPILE;BENCHMARK"
-                          "STUDENT;DATA_EXTRA;GIVEN;DRIVER_LIBS;WINDOW_TEST;LIBS;TEST_LIBS" ${ARGN})
+                          "STUDENT;DATA_EXTRA;GIVEN;DRIVER_LIBS;WINDOW_TEST;LIBS;TEST_LIBS"
+                          ${ARGN})
     string(REGEX MATCH "^[0-9][0-9]" nn "${id}")
     set(labdir ${CMAKE_SOURCE_DIR}/labs/${id})
     set(soldir ${CMAKE_SOURCE_DIR}/solutions/${id})
