@@ -218,8 +218,8 @@ cg_add_lab(22-splines
 
 # Lab 23's tests hold the student's Catmull-Clark against OpenSubdiv's Far refinement and limit
 # masks on the same control meshes (TEST_LIBS: a student file that calls OpenSubdiv does not
-# link); its benchmark races the student's
-# refinement against OpenSubdiv's (a benchmark links TEST_LIBS too).
+# link); its benchmark races the student's refinement against OpenSubdiv's (a benchmark links
+# TEST_LIBS too).
 if(EXISTS ${CMAKE_SOURCE_DIR}/labs/23-subdivision)
     # Debian 12's OpenSubdivConfig.cmake names static libraries its package does not ship
     # (libosdCPU.a), so find_package(OpenSubdiv) stops there: the shared library and the headers
@@ -240,6 +240,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/23-subdivision)
         DRIVER_LIBS cg_viewer
         WINDOW_TEST refined.png --width 240
         PICTURE refined.png)
+endif()
 
 # Lab 24's tests hold the student's marching cubes against OpenVDB's volumeToMesh on the same
 # grid (TEST_LIBS: the student's file cannot call it). OpenVDB's own FindOpenVDB.cmake asks for

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
+#include <utility>
 
 namespace cg {
 
@@ -21,6 +22,9 @@ std::string meshProblem(const TriMesh& mesh) {
         if (!finite)
             return "vertex " + std::to_string(i) + " is not a finite point";
     }
+    if (!mesh.drawnEdges.empty() && mesh.drawnEdges.size() != mesh.triangles.size())
+        return "drawnEdges has " + std::to_string(mesh.drawnEdges.size()) + " masks for " +
+               std::to_string(mesh.triangles.size()) + " triangles";
     const long n = long(mesh.positions.size());
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) {
@@ -30,6 +34,28 @@ std::string meshProblem(const TriMesh& mesh) {
                        " of " + std::to_string(n);
         }
     return "";
+}
+
+TriMesh triangulatePolygons(std::vector<glm::dvec3> positions,
+                            const std::vector<std::vector<int>>& faces) {
+    TriMesh mesh;
+    mesh.positions = std::move(positions);
+    for (size_t f = 0; f < faces.size(); ++f) {
+        const std::vector<int>& face = faces[f];
+        if (face.size() < 3)
+            throw InputError("triangulatePolygons: face " + std::to_string(f) + " has " +
+                             std::to_string(face.size()) + " corners");
+        // Triangle (0, i, i + 1): its edge i -> i + 1 (bit 1) is always a side of the face;
+        // 0 -> i (bit 0) only for the first triangle, i + 1 -> 0 (bit 2) only for the last.
+        for (size_t i = 1; i + 1 < face.size(); ++i) {
+            mesh.triangles.emplace_back(face[0], face[i], face[i + 1]);
+            std::uint8_t mask = 2;
+            if (i == 1) mask |= 1;
+            if (i + 2 == face.size()) mask |= 4;
+            mesh.drawnEdges.push_back(mask);
+        }
+    }
+    return mesh;
 }
 
 void meshBounds(const TriMesh& mesh, glm::dvec3& lo, glm::dvec3& hi) {
@@ -116,13 +142,18 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
                         // of a pixel at that depth: the distance to the edge opposite vertex
                         // i is its barycentric weight times that vertex's altitude.
                         const Triangle& tri = scene.triangles[size_t(hit->triangle)];
+                        const unsigned drawn = mesh.drawnEdges.empty()
+                                                   ? 7u
+                                                   : mesh.drawnEdges[size_t(hit->triangle)];
                         const double b[3] = {1.0 - hit->b1 - hit->b2, hit->b1, hit->b2};
                         const double area2 =
                             glm::length(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
                         const double pixel = (ortho ? window : hit->t * window) / h;
                         for (int i = 0; i < 3 && area2 > 0.0; ++i) {
                             const double edge = glm::length(tri.p[(i + 2) % 3] - tri.p[(i + 1) % 3]);
-                            if (edge > 0.0 && b[i] * area2 / edge < 0.5 * pixel) {
+                            // The edge opposite corner i runs from corner i + 1 to i + 2: bit i + 1.
+                            const bool shown = drawn & (1u << ((i + 1) % 3));
+                            if (shown && edge > 0.0 && b[i] * area2 / edge < 0.5 * pixel) {
                                 colour = style.edgeColour;
                                 break;
                             }

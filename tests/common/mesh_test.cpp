@@ -64,6 +64,35 @@ TEST(Mesh, FrontBackBackgroundAndEdges) {
                 style.front.x * light(40, 23), 1e-5);
 }
 
+TEST(Mesh, PolygonsDrawTheirSidesNotTheirDiagonals) {
+    // The same square as one quad: its fan diagonal is not drawn, its sides still are.
+    const cg::TriMesh quad = cg::triangulatePolygons(square().positions, {{0, 1, 2, 3}});
+    ASSERT_EQ(quad.triangles.size(), 2u);
+    EXPECT_EQ(cg::meshProblem(quad), "");
+    cg::MeshPicture style;
+    style.width = style.height = 64;
+    const cg::Image img = cg::renderMesh(quad, lookingDownZ(2), style);
+    int diagonal = 0;
+    for (int x = 18; x < 46; ++x) diagonal += img.rgb(x, 63 - x) == style.edgeColour;
+    EXPECT_EQ(diagonal, 0) << "pixels of the quad's fan diagonal drawn as an edge";
+    int rim = 0; // the rows just inside the top and bottom sides, y = 1 and y = -1
+    for (int x = 18; x < 46; ++x)
+        rim += (img.rgb(x, 16) == style.edgeColour) + (img.rgb(x, 47) == style.edgeColour);
+    EXPECT_EQ(rim, 56) << "of the 56 pixels along the quad's top and bottom sides, these are edges";
+    // A pentagon: 3 triangles, 5 sides drawn, 2 diagonals not.
+    const cg::TriMesh penta =
+        cg::triangulatePolygons({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0.5, 2, 0}, {0, 1, 0}},
+                                {{0, 1, 2, 3, 4}});
+    ASSERT_EQ(penta.drawnEdges.size(), 3u);
+    int sides = 0;
+    for (std::uint8_t m : penta.drawnEdges) sides += (m & 1) + (m >> 1 & 1) + (m >> 2 & 1);
+    EXPECT_EQ(sides, 5);
+    EXPECT_THROW(cg::triangulatePolygons(square().positions, {{0, 1}}), cg::InputError);
+    cg::TriMesh bad = quad;
+    bad.drawnEdges.pop_back();
+    EXPECT_EQ(cg::meshProblem(bad), "drawnEdges has 1 masks for 2 triangles");
+}
+
 TEST(Mesh, FramingSeesTheWholeMesh) {
     // A long rectangle, framed from an oblique direction: nothing touches the border.
     cg::TriMesh m = square();

@@ -7,6 +7,7 @@
 #include "cg/camera.h"
 #include "cg/image.h"
 
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
@@ -16,10 +17,21 @@ namespace cg {
 struct TriMesh {
     std::vector<glm::dvec3> positions;
     std::vector<glm::ivec3> triangles; // indices into positions, counter-clockwise from the front
+    // Which edges a picture draws, one mask per triangle: bit k for the edge from corner k to
+    // corner k + 1 (mod 3). Empty: every edge. triangulatePolygons fills it so that a polygon's
+    // own sides are drawn and the diagonals it was cut along are not.
+    std::vector<std::uint8_t> drawnEdges;
 };
 
+// A polygon mesh as triangles: each face (3 or more indices into positions, counter-clockwise)
+// is fanned from its first corner, and only the faces' sides are marked as drawn edges. Throws
+// cg::InputError for a face of fewer than 3 corners.
+TriMesh triangulatePolygons(std::vector<glm::dvec3> positions,
+                            const std::vector<std::vector<int>>& faces);
+
 // Why a mesh cannot be drawn or measured ("triangle 12 names vertex 40 of 38", "vertex 3 is not
-// a finite point"), or empty if it can. Degenerate (zero-area) triangles are allowed.
+// a finite point", a drawnEdges list of the wrong length), or empty if it can. Degenerate
+// (zero-area) triangles are allowed.
 std::string meshProblem(const TriMesh& mesh);
 
 // The axis-aligned box around the positions: lo and hi corners (both 0 for an empty mesh).
@@ -37,7 +49,7 @@ struct MeshPicture {
     glm::vec3 front{0.80f, 0.62f, 0.42f};   // linear albedo of the front side
     glm::vec3 back{0.25f, 0.35f, 0.80f};    // the back side: a hole or a flipped face shows blue
     glm::vec3 background{1.0f, 1.0f, 1.0f};
-    bool edges = true;                      // draw every triangle's edges, one pixel wide
+    bool edges = true;                      // draw the edges (TriMesh::drawnEdges), one pixel wide
     glm::vec3 edgeColour{0.08f, 0.08f, 0.08f};
 };
 
