@@ -3,16 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace subdiv {
 
 cg::TriMesh toTriMesh(const ControlMesh& mesh) {
-    cg::TriMesh tri;
-    tri.positions = mesh.positions;
-    for (const std::vector<int>& face : mesh.faces)
-        for (std::size_t i = 1; i + 1 < face.size(); ++i)
-            tri.triangles.emplace_back(face[0], face[i], face[i + 1]);
-    return tri;
+    return cg::triangulatePolygons(mesh.positions, mesh.faces);
 }
 
 std::vector<BezierPatch> examplePatches() {
@@ -36,20 +32,19 @@ std::vector<BezierPatch> examplePatches() {
 }
 
 cg::TriMesh tessellatePatches(const std::vector<BezierPatch>& patches, int n) {
-    cg::TriMesh tri;
+    std::vector<Point> positions;
+    std::vector<std::vector<int>> quads;
     for (const BezierPatch& patch : patches) {
-        const int base = int(tri.positions.size());
+        const int base = int(positions.size());
         for (int i = 0; i <= n; ++i)
             for (int j = 0; j <= n; ++j)
-                tri.positions.push_back(bezierPatchPoint(patch, double(i) / n, double(j) / n));
+                positions.push_back(bezierPatchPoint(patch, double(i) / n, double(j) / n));
         auto at = [&](int i, int j) { return base + i * (n + 1) + j; };
         for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j) {
-                tri.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-                tri.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-            }
+            for (int j = 0; j < n; ++j)
+                quads.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
     }
-    return tri;
+    return cg::triangulatePolygons(std::move(positions), quads);
 }
 
 cg::Image meshPicture(const cg::TriMesh& mesh, int size) {

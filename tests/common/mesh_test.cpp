@@ -65,8 +65,11 @@ TEST(Mesh, FrontBackBackgroundAndEdges) {
 }
 
 TEST(Mesh, PolygonsDrawTheirSidesNotTheirDiagonals) {
-    // The same square as one quad: its fan diagonal is not drawn, its sides still are.
-    const cg::TriMesh quad = cg::triangulatePolygons(square().positions, {{0, 1, 2, 3}});
+    // The same square as one quad, shrunk by 1/32 so that its sides run through the centres of
+    // pixel rows 16 and 47: its fan diagonal is not drawn, its sides still are.
+    std::vector<glm::dvec3> corners = square().positions;
+    for (auto& p : corners) p *= 31.0 / 32.0;
+    const cg::TriMesh quad = cg::triangulatePolygons(corners, {{0, 1, 2, 3}});
     ASSERT_EQ(quad.triangles.size(), 2u);
     EXPECT_EQ(cg::meshProblem(quad), "");
     cg::MeshPicture style;
@@ -75,7 +78,7 @@ TEST(Mesh, PolygonsDrawTheirSidesNotTheirDiagonals) {
     int diagonal = 0;
     for (int x = 18; x < 46; ++x) diagonal += img.rgb(x, 63 - x) == style.edgeColour;
     EXPECT_EQ(diagonal, 0) << "pixels of the quad's fan diagonal drawn as an edge";
-    int rim = 0; // the rows just inside the top and bottom sides, y = 1 and y = -1
+    int rim = 0; // along the top and bottom sides
     for (int x = 18; x < 46; ++x)
         rim += (img.rgb(x, 16) == style.edgeColour) + (img.rgb(x, 47) == style.edgeColour);
     EXPECT_EQ(rim, 56) << "of the 56 pixels along the quad's top and bottom sides, these are edges";
