@@ -11,8 +11,8 @@ namespace subdiv {
 
 constexpr int kPictureSize = 160; // pixels, each side of one panel
 
-// Each face as a fan of triangles from its first corner (a quad is two triangles, so the
-// pictures show one diagonal per quad beside its edges).
+// Each face as a fan of triangles from its first corner (cg::triangulatePolygons): the pictures
+// draw the faces' sides only, not the diagonals a face is fanned along.
 cg::TriMesh toTriMesh(const ControlMesh& mesh);
 
 // A bumpy 3 x 3 field of bicubic patches over [-1.5, 1.5]^2 from one 10 x 10 grid of control
