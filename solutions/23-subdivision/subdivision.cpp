@@ -1,4 +1,4 @@
-// Lab 23-subdivision: your file. Book chapter 23, "Subdivision Surfaces" (§23.2-23.3).
+// Lab 23-subdivision: your file. Book chapter 23, "Splines and Subdivision Surfaces" (§23.2-23.3).
 //
 // Tasks, in order (handouts/23-subdivision.md has the details and the pictures):
 //   23.1 bezierPatchPoint     a bicubic Bézier patch from its 16 control points
