@@ -422,9 +422,14 @@ class SubmissionBuild:
     copies in a scratch folder: compiles in the sandbox (after the include check), the archive
     and the links outside it (they run no code of the submission). The kit's build is only read."""
 
-    def __init__(self, lab, build, scratch, sandbox, root=ROOT):
+    def __init__(self, lab, build, scratch, sandbox, root=ROOT, reference_headers=None):
         self.lab, self.build, self.scratch, self.sandbox, self.root = lab, Path(build), \
             Path(scratch), sandbox, Path(root)
+        # The rubric's "reference_headers": {"fftw3.h": "FFTW", "opensubdiv/": "OpenSubdiv"}, the
+        # system headers (a file, or a folder ending in /) of the library the tests hold the
+        # submission to. Its library is linked into the tests only (TEST_LIBS), but a library
+        # the framework itself links (OpenImageIO) would still link: refused here by name.
+        self.reference_headers = dict(reference_headers or {})
         self.src = self.scratch / "src"
         self.out = self.scratch / "b"  # the build's relative layout, for what the submission makes
         self.target, self.test_binary = program(lab, "graded_tests", self.out)
@@ -531,6 +536,17 @@ class SubmissionBuild:
                  self.out, Path("/usr")]
         return any(under(r) for r in roots)
 
+    def reference_header(self, dep):
+        """(header, library) when `dep` is one of the rubric's reference headers, else None."""
+        p = os.path.normpath(dep) if os.path.isabs(dep) else None
+        for root in (Path("/usr/include"), Path("/usr/local/include")):
+            if p and p.startswith(str(root) + os.sep):
+                rel = p[len(str(root)) + 1:]
+                for header, library in self.reference_headers.items():
+                    if rel == header or (header.endswith("/") and rel.startswith(header)):
+                        return rel, library
+        return None
+
     def run_sandboxed(self, argv, limits, rw=()):
         ro = [(self.root / "common" / "include", self.root / "common" / "include"),
               (self.root / "labs" / self.lab["id"], self.root / "labs" / self.lab["id"]),
@@ -604,6 +620,11 @@ class SubmissionBuild:
                             t not in ("-o", "-MT", "-MF")]
                 deps = self.run_sandboxed(deps_cmd + ["-M", "-MG"], limits).stdout
             for d in " ".join(deps.replace("\\\n", " ").split(":", 1)[1:]).split():
+                reference = self.reference_header(d)
+                if d != source and reference:
+                    return (f"does not compile: {label}/{Path(source).name} includes {reference[0]}, "
+                            f"from {reference[1]}: the reference library the tests hold your "
+                            "code to; the lab is to write that part yourself")
                 if d != source and not self.allowed_include(d):
                     shown = d.replace(str(self.src) + os.sep, "")
                     return (f"does not compile: {label}/{Path(source).name} includes {shown}, "
@@ -1132,7 +1153,8 @@ def grade(lab, submission=None, build=ROOT / "build", out=None, root=ROOT, task=
             error = (f"the submission has no {', '.join(missing)} (looked for in {label}/ and "
                      "the folders in it)")
         else:
-            sb = SubmissionBuild(lab, build, scratch, sandbox, root)
+            sb = SubmissionBuild(lab, build, scratch, sandbox, root,
+                                 rubric.get("reference_headers"))
             if not kit_ready:
                 sb.prepare_kit_build()
             tests = list_tests(program(lab, "graded_tests", build)[1], limits)
