@@ -208,6 +208,21 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/18-sampling)
         PICTURE zoneplate.png)
 endif()
 
+# Lab 19's student code reads past an image's edges through the framework's border indexing
+# (cg_border: LIBS); its tests and benchmark hold the resize against OpenImageIO's
+# ImageBufAlgo::resize (TEST_LIBS).
+cg_add_lab(19-resample
+    TITLE   "Enlarging and shrinking images: pixel centres, band-limited separable resampling"
+    HEADER  resample.h
+    STUDENT resample.cpp
+    GIVEN   study.cpp
+    LIBS    cg_border
+    TEST_LIBS OpenImageIO::OpenImageIO
+    BENCHMARK benchmark.cpp
+    DRIVER_LIBS cg_viewer
+    WINDOW_TEST resized.png --factor 0.5
+    PICTURE shrunk.png)
+
 cg_add_lab(22-splines
     TITLE   "Spline curves: Hermite, Bezier, Catmull-Rom and its parameterizations, B-splines, subdivision"
     HEADER  splines.h

@@ -1,0 +1,118 @@
+// Lab 19-resample (given): the pictures the driver writes and the image tests compare, made
+// through your functions, and the test pictures they start from (made directly, without your
+// code). Linear grey values in [0, 1], saved as sRGB PNG; small on purpose.
+#pragma once
+#include "resample.h"
+#include "cg/image.h"
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace resample {
+
+constexpr int kCardSize = 20;   // the test card, pixels
+constexpr int kEnlarge = 4;     // enlarged.png: the card at 4 times its size
+constexpr int kPlateOut = 64;   // shrunk.png: a zone plate shrunk to 64 x 64 ...
+constexpr int kShrink = 4;      // ... from 4 times that
+
+// The kernels in the order the pictures show them.
+inline const std::vector<cg::Filter>& pictureFilters() {
+    static const std::vector<cg::Filter> f = {cg::Filter::Box, cg::Filter::Tent,
+                                              cg::Filter::Gaussian, cg::Filter::Mitchell,
+                                              cg::Filter::Lanczos3};
+    return f;
+}
+
+// Panels side by side, 2 white pixels apart; panels of different heights are centred.
+inline cg::Grid strip(const std::vector<cg::Grid>& panels) {
+    int width = -2, height = 0;
+    for (const cg::Grid& p : panels)
+        width += p.width + 2, height = std::max(height, p.height);
+    cg::Grid out(std::max(width, 0), height, 1.0);
+    int left = 0;
+    for (const cg::Grid& p : panels) {
+        const int top = (height - p.height) / 2;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x)
+                out.at(left + x, top + y) = p.at(x, y);
+        left += p.width + 2;
+    }
+    return out;
+}
+
+// The test card: a dark ground, a white square touching the top and left edges (where the
+// border mode matters), a one-pixel vertical line, a one-pixel checkerboard patch (the highest
+// frequency a grid holds) and a light disc.
+inline cg::Grid testCard(int size = kCardSize) {
+    cg::Grid g(size, size, 0.15);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double cx = x + 0.5 - 0.65 * size, cy = y + 0.5 - 0.65 * size;
+            if (x < size / 4 && y < size / 4) g.at(x, y) = 1.0;
+            if (cx * cx + cy * cy < 0.04 * size * size) g.at(x, y) = 0.75;
+            if (x == size / 2 && y < size / 2) g.at(x, y) = 0.9;
+            if (x >= size / 8 && x < size / 3 && y >= size / 2 && y < 3 * size / 4)
+                g.at(x, y) = (x + y) % 2 ? 0.9 : 0.15;
+        }
+    return g;
+}
+
+// A zone plate sampled at its pixel centres: with edgeFrequency <= 1/(2 sqrt 2) nothing in it
+// lies above its own Nyquist frequency, so the samples are a faithful input.
+inline cg::Grid sampledPlate(const cg::ZonePlate& plate) {
+    cg::Grid g(plate.size, plate.size);
+    for (int y = 0; y < plate.size; ++y)
+        for (int x = 0; x < plate.size; ++x)
+            g.at(x, y) = plate(x + 0.5, y + 0.5);
+    return g;
+}
+
+// The zone plate a shrink by `factor` to `outSize` should look like: outSize x outSize, one
+// cycle per output pixel at its edges (twice the output's Nyquist frequency). Its input is
+// sampledPlate(inputPlate(...)).
+inline cg::ZonePlate outputPlate(int outSize) {
+    return cg::ZonePlate{outSize, 1.0};
+}
+inline cg::ZonePlate inputPlate(int outSize, int factor) {
+    return cg::ZonePlate{outSize * factor, 1.0 / factor};
+}
+
+// enlarged.png: the test card, then the card enlarged 4 times by each kernel, the border
+// clamped (Task 19.5). The card is shown at its own size in the first panel.
+inline cg::Grid enlargedPicture() {
+    const cg::Grid card = testCard();
+    std::vector<cg::Grid> panels = {card};
+    for (cg::Filter f : pictureFilters())
+        panels.push_back(resize(card, kEnlarge * kCardSize, kEnlarge * kCardSize, cg::Kernel{f},
+                                cg::Border::Clamp));
+    return strip(panels);
+}
+
+// shrunk.png: a 256 x 256 zone plate (1/4 cycle per pixel at its edges) shrunk to 64 x 64 by
+// each kernel, the border clamped (Task 19.5): what is left beyond the Nyquist radius is alias.
+inline cg::Grid shrunkPicture() {
+    const cg::Grid input = sampledPlate(inputPlate(kPlateOut, kShrink));
+    std::vector<cg::Grid> panels;
+    for (cg::Filter f : pictureFilters())
+        panels.push_back(resize(input, kPlateOut, kPlateOut, cg::Kernel{f}, cg::Border::Clamp));
+    return strip(panels);
+}
+
+// A colour picture resized channel by channel (alpha too, if it has one), through your resize.
+inline cg::Image resizeImage(const cg::Image& image, int width, int height,
+                             const cg::Kernel& kernel, cg::Border border) {
+    cg::Image out(width, height, image.channels);
+    for (int c = 0; c < image.channels; ++c) {
+        cg::Grid channel(image.width, image.height);
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                channel.at(x, y) = image.pixel(x, y)[c];
+        const cg::Grid resized = resize(channel, width, height, kernel, border);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x)
+                out.pixel(x, y)[c] = float(resized.at(x, y));
+    }
+    return out;
+}
+
+} // namespace resample
