@@ -22,8 +22,6 @@
 #include "cg/rng.h"
 #include "cg/testing.h"
 #include "resample.h"
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
@@ -68,22 +66,9 @@ inline Signal randomSignal(int n, uint64_t seed) {
 }
 
 // OpenImageIO's resize of the grid to width x height with the filter of that name at its
-// default width, one thread.
-inline cg::Grid oiioResize(const cg::Grid& g, int width, int height, Filter f) {
-    OIIO::ImageBuf src(OIIO::ImageSpec(g.width, g.height, 1, OIIO::TypeDesc::FLOAT));
-    std::vector<float> in(g.values.begin(), g.values.end());
-    src.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, in.data());
-    OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
-    if (!OIIO::ImageBufAlgo::resize(dst, src, oiioName(f), 0.0f, OIIO::ROI(), 1)) {
-        ADD_FAILURE() << "OpenImageIO's resize failed: " << dst.geterror();
-        return cg::Grid(width, height);
-    }
-    std::vector<float> out(size_t(width) * size_t(height));
-    dst.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, out.data());
-    cg::Grid r(width, height);
-    r.values.assign(out.begin(), out.end());
-    return r;
-}
+// default width, one thread. Defined in unit_test.cpp, the one test file that includes
+// OpenImageIO's headers (they cost seconds to compile).
+cg::Grid oiioResize(const cg::Grid& g, int width, int height, Filter f);
 
 // The largest |a - b| (infinite for different sizes or a NaN) and where it is.
 struct Difference {

@@ -7,7 +7,29 @@
 
 #include "pictures.h"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
 using namespace resampletest;
+
+namespace resampletest {
+// The reference (support.h): OpenImageIO's resize, float pixels, its default filter width.
+cg::Grid oiioResize(const cg::Grid& g, int width, int height, Filter f) {
+    OIIO::ImageBuf src(OIIO::ImageSpec(g.width, g.height, 1, OIIO::TypeDesc::FLOAT));
+    std::vector<float> in(g.values.begin(), g.values.end());
+    src.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, in.data());
+    OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+    if (!OIIO::ImageBufAlgo::resize(dst, src, oiioName(f), 0.0f, OIIO::ROI(), 1)) {
+        ADD_FAILURE() << "OpenImageIO's resize failed: " << dst.geterror();
+        return cg::Grid(width, height);
+    }
+    std::vector<float> out(size_t(width) * size_t(height));
+    dst.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, out.data());
+    cg::Grid r(width, height);
+    r.values.assign(out.begin(), out.end());
+    return r;
+}
+} // namespace resampletest
 
 // ---------------------------------------------------------------- Task 19.1
 
