@@ -36,9 +36,8 @@ void BM_StudentResize(benchmark::State& state) {
         cg::Grid g = resize(in, out, out, kernel, cg::Border::Clamp);
         benchmark::DoNotOptimize(g.values.data());
     }
-    state.counters["Mpx/s"] = benchmark::Counter(double(out) * out * double(state.iterations()) /
-                                                     1e6,
-                                                 benchmark::Counter::kIsRate);
+    state.counters["Mpx/s"] = benchmark::Counter(
+        double(out) * out * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
     state.SetLabel(kernel.name());
 }
 
@@ -57,15 +56,22 @@ void BM_OiioResize(benchmark::State& state) {
         OIIO::ImageBufAlgo::resize(dst, src, oiioName, 0.0f, OIIO::ROI(), 1);
         benchmark::DoNotOptimize(dst.localpixels());
     }
-    state.counters["Mpx/s"] = benchmark::Counter(double(out) * out * double(state.iterations()) /
-                                                     1e6,
-                                                 benchmark::Counter::kIsRate);
+    state.counters["Mpx/s"] = benchmark::Counter(
+        double(out) * out * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
     state.SetLabel(oiioName);
 }
 
 // Arguments: the output's side, the kernel (3 = mitchell, 4 = lanczos3 in cg::kFilters).
-BENCHMARK(BM_StudentResize)->Args({512, 3})->Args({256, 4})->Args({2048, 3})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_OiioResize)->Args({512, 3})->Args({256, 4})->Args({2048, 3})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudentResize)
+    ->Args({512, 3})
+    ->Args({256, 4})
+    ->Args({2048, 3})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OiioResize)
+    ->Args({512, 3})
+    ->Args({256, 4})
+    ->Args({2048, 3})
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
         filters.push_back(cg::Kernel{f}.name());
     for (cg::Border b : cg::kBorders)
         borders.push_back(cg::borderName(b));
-    app.add_option("--input", input, "A picture to resize (PNG, JPEG or EXR); the test card if none");
+    app.add_option("--input", input,
+                   "A picture to resize (PNG, JPEG or EXR); the test card if none");
     app.add_option("--factor", factor, "resized.png's size over the input's")
         ->check(CLI::Range(0.001, 64.0))
         ->capture_default_str();
@@ -99,31 +100,30 @@ int main(int argc, char** argv) {
         std::optional<cg::Image> enlarged, shrunk, resized;
         tasks.attempt("enlarged.png", [&] { enlarged = cg::toImage(enlargedPicture()); });
         tasks.attempt("shrunk.png", [&] { shrunk = cg::toImage(shrunkPicture()); });
-        tasks.attempt("resized.png", [&] {
-            resized = resizeImage(picture, newWidth, newHeight, chosen, border);
-        });
+        tasks.attempt("resized.png",
+                      [&] { resized = resizeImage(picture, newWidth, newHeight, chosen, border); });
         if (flags.window && resized) {
-            cg::showWhileRendering("19-resample: " + source + " resized by " + filterName,
-                                   resized->width, resized->height, [&](cg::ViewerSink& sink) {
-                                       sink.setTileCount(1);
-                                       sink.tileDone(*resized, cg::Tile{0, 0, resized->width,
-                                                                        resized->height});
-                                   });
+            cg::showWhileRendering(
+                "19-resample: " + source + " resized by " + filterName, resized->width,
+                resized->height, [&](cg::ViewerSink& sink) {
+                    sink.setTileCount(1);
+                    sink.tileDone(*resized, cg::Tile{0, 0, resized->width, resized->height});
+                });
         } else if (flags.window) {
             tasks.skip("the window", {"19.1", "19.2", "19.3", "19.5"});
         }
         const fs::path out(flags.out);
         fs::create_directories(out);
-        for (auto [name, image] : {std::pair{"enlarged.png", &enlarged},
-                                   std::pair{"shrunk.png", &shrunk},
-                                   std::pair{"resized.png", &resized}}) {
+        for (auto [name, image] :
+             {std::pair{"enlarged.png", &enlarged}, std::pair{"shrunk.png", &shrunk},
+              std::pair{"resized.png", &resized}}) {
             if (!*image) continue;
             cg::saveImage(**image, (out / name).string());
             if (!flags.quiet) std::printf("wrote %s\n", (out / name).c_str());
         }
         if (resized)
-            std::printf("%s, %d x %d, resized by %g with %s (%s border): %d x %d\n",
-                        source.c_str(), picture.width, picture.height, factor, filterName.c_str(),
+            std::printf("%s, %d x %d, resized by %g with %s (%s border): %d x %d\n", source.c_str(),
+                        picture.width, picture.height, factor, filterName.c_str(),
                         borderName.c_str(), newWidth, newHeight);
         tasks.attempt("the aliasing of each shrink", [&] {
             const cg::Grid plate = sampledPlate(inputPlate(128, kShrink));

@@ -2,18 +2,18 @@
 // through your functions, and the test pictures they start from (made directly, without your
 // code). Linear grey values in [0, 1], saved as sRGB PNG; small on purpose.
 #pragma once
-#include "resample.h"
 #include "cg/image.h"
+#include "resample.h"
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace resample {
 
-constexpr int kCardSize = 20;   // the test card, pixels
-constexpr int kEnlarge = 4;     // enlarged.png: the card at 4 times its size
-constexpr int kPlateOut = 64;   // shrunk.png: a zone plate shrunk to 64 x 64 ...
-constexpr int kShrink = 4;      // ... from 4 times that
+constexpr int kCardSize = 20; // the test card, pixels
+constexpr int kEnlarge = 4;   // enlarged.png: the card at 4 times its size
+constexpr int kPlateOut = 64; // shrunk.png: a zone plate shrunk to 64 x 64 ...
+constexpr int kShrink = 4;    // ... from 4 times that
 
 // The kernels in the order the pictures show them.
 inline const std::vector<cg::Filter>& pictureFilters() {

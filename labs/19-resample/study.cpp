@@ -27,8 +27,7 @@ const std::vector<Wave> kKept = {
     {3, 1, 0.12, 0.3}, {-5, 7, 0.10, 1.1}, {12, -4, 0.08, 2.0}, {9, 10, 0.06, 0.7}};
 // Between 40 and 60 cycles: above a 64-pixel output's Nyquist frequency (32), below a 128-pixel
 // input's (64): a shrink to 64 must remove them, and whatever of them is left is alias or leak.
-const std::vector<Wave> kRemoved = {
-    {40, 5, 0.10, 0.4}, {-30, 45, 0.08, 1.3}, {55, -20, 0.06, 2.2}};
+const std::vector<Wave> kRemoved = {{40, 5, 0.10, 0.4}, {-30, 45, 0.08, 1.3}, {55, -20, 0.06, 2.2}};
 
 double picture(double x, double y, bool withRemoved) {
     double v = 0.5;
@@ -76,13 +75,12 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
         const cg::Grid input = sampled(inSize, shrinking);
         const cg::Grid ideal = sampled(outSize, false);
         cg::Grid result;
-        const double seconds = cg::medianSeconds(5, [&] {
-            result = resize(input, outSize, outSize, cg::Kernel{f}, cg::Border::Wrap);
-        });
+        const double seconds = cg::medianSeconds(
+            5, [&] { result = resize(input, outSize, outSize, cg::Kernel{f}, cg::Border::Wrap); });
         const double e = rms(result, ideal);
         const char* direction = shrinking ? "shrink" : "enlarge";
-        csv.addRow({direction, cg::Kernel{f}.name(), std::to_string(factor),
-                    std::to_string(inSize), std::to_string(outSize), cg::CsvTable::number(e),
+        csv.addRow({direction, cg::Kernel{f}.name(), std::to_string(factor), std::to_string(inSize),
+                    std::to_string(outSize), cg::CsvTable::number(e),
                     cg::CsvTable::number(seconds * 1e3)});
         ms.push_back(seconds * 1e3);
         err.push_back(e);

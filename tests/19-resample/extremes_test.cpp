@@ -43,8 +43,8 @@ TEST(Extremes, Task4_FactorsNearOne) {
             got.values = resample1D(wave, out, cg::Kernel{f}, Border::Clamp);
             const Difference d = largestDifference(got, oiioResize(in, out, 1, f));
             EXPECT_LE(d.largest, kOiioTolerance)
-                << cg::Kernel{f}.name() << ", 1000 -> " << out << " against OpenImageIO: "
-                << oiioHint(d, got, 1000, 1);
+                << cg::Kernel{f}.name() << ", 1000 -> " << out
+                << " against OpenImageIO: " << oiioHint(d, got, 1000, 1);
         }
 }
 
@@ -68,8 +68,8 @@ TEST(Extremes, Task5_ThousandToOne) {
         const cg::Grid got = resize(in, 1, 1, cg::Kernel{f}, Border::Clamp);
         const Difference d = largestDifference(got, oiioResize(in, 1, 1, f));
         EXPECT_LE(d.largest, kOiioTolerance)
-            << cg::Kernel{f}.name() << ", 1000 x 3 -> 1 x 1 against OpenImageIO: "
-            << oiioHint(d, got, 1000, 3);
+            << cg::Kernel{f}.name()
+            << ", 1000 x 3 -> 1 x 1 against OpenImageIO: " << oiioHint(d, got, 1000, 3);
     }
 }
 
@@ -94,8 +94,8 @@ TEST(Extremes, Task5_OnePixelImages) {
         const cg::Grid got = resize(row, 1, 1, cg::Kernel{f}, Border::Clamp);
         const Difference d = largestDifference(got, oiioResize(row, 1, 1, f));
         EXPECT_LE(d.largest, kOiioTolerance)
-            << cg::Kernel{f}.name() << ", 9 x 1 -> 1 x 1 against OpenImageIO: "
-            << oiioHint(d, got, 9, 1);
+            << cg::Kernel{f}.name()
+            << ", 9 x 1 -> 1 x 1 against OpenImageIO: " << oiioHint(d, got, 9, 1);
     }
 }
 
@@ -111,9 +111,9 @@ TEST(Extremes, Task5_OddSizesNonIntegerRatios) {
             const cg::Grid got = resize(*in, w, h, cg::Kernel{f}, Border::Clamp);
             const Difference d = largestDifference(got, oiioResize(*in, w, h, f));
             EXPECT_LE(d.largest, kOiioTolerance)
-                << cg::Kernel{f}.name() << ", " << in->width << " x " << in->height << " -> "
-                << w << " x " << h << " against OpenImageIO: "
-                << oiioHint(d, got, in->width, in->height);
+                << cg::Kernel{f}.name() << ", " << in->width << " x " << in->height << " -> " << w
+                << " x " << h
+                << " against OpenImageIO: " << oiioHint(d, got, in->width, in->height);
         }
 }
 

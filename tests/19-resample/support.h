@@ -3,21 +3,22 @@
 // difference between two grids.
 //
 // What OpenImageIO's resize does (read in its src/libOpenImageIO/imagebufalgo_xform.cpp,
-// resize_ and get_resize_filter, and held to by these tests with Debian's 2.4): output pixel x's centre is (x + 1/2) / width of
-// the full window, which both images share, so in input pixels it is (x + 1/2) inSize /
-// outSize, and an input pixel's centre is at j + 1/2; the filter is created at its natural width
-// times max(1, outSize / inSize) in output pixels and evaluated at outSize / inSize times the
-// distance in input pixels: the kernel at scale max(1, inSize / outSize) in input pixels, as
-// Task 19.2 has it. Taps run from floor(centre) - ceil(radius / ratio) to floor(centre) +
-// ceil(radius / ratio), read with WrapClamp (the clamp border), their weights divided by their
+// resize_ and get_resize_filter, and held to by these tests with Debian's 2.4): output pixel x's
+// centre is (x + 1/2) / width of the full window, which both images share, so in input pixels it is
+// (x + 1/2) inSize / outSize, and an input pixel's centre is at j + 1/2; the filter is created at
+// its natural width times max(1, outSize / inSize) in output pixels and evaluated at outSize /
+// inSize times the distance in input pixels: the kernel at scale max(1, inSize / outSize) in input
+// pixels, as Task 19.2 has it. Taps run from floor(centre) - ceil(radius / ratio) to floor(centre)
+// + ceil(radius / ratio), read with WrapClamp (the clamp border), their weights divided by their
 // sum, rows and columns separately for a separable filter. It computes in float: the tests
 // allow kOiioTolerance. One quirk: y's reach is ceil(x's filter radius / y's ratio), so when x
 // shrinks and y enlarges y's kernel is cut short; the tests compare no such case.
 //
 // Its filters of the same names as cg::Kernel's: "box" (width 1; 1 at |x| = 1/2 where cg's is
-// 1/2: at non-integer factors taps land there, so the box is compared at integer factors), "triangle" (cg's tent, width 2), "mitchell" (B = C
-// = 1/3, width 4) and "lanczos3" (width 6). Its "gaussian" is another one (sigma = width / 4 =
-// 0.75 cut at 2 sigma; cg's is sigma 1/2 cut at 3 sigma), so the gaussian is left out here.
+// 1/2: at non-integer factors taps land there, so the box is compared at integer factors),
+// "triangle" (cg's tent, width 2), "mitchell" (B = C = 1/3, width 4) and "lanczos3" (width 6). Its
+// "gaussian" is another one (sigma = width / 4 = 0.75 cut at 2 sigma; cg's is sigma 1/2 cut at 3
+// sigma), so the gaussian is left out here.
 #pragma once
 #include "cg/rng.h"
 #include "cg/testing.h"
@@ -45,11 +46,16 @@ const std::vector<Filter> kSharedFilters = {Filter::Box, Filter::Tent, Filter::M
                                             Filter::Lanczos3};
 inline const char* oiioName(Filter f) {
     switch (f) {
-    case Filter::Box: return "box";
-    case Filter::Tent: return "triangle";
-    case Filter::Mitchell: return "mitchell";
-    case Filter::Lanczos3: return "lanczos3";
-    default: return "";
+    case Filter::Box:
+        return "box";
+    case Filter::Tent:
+        return "triangle";
+    case Filter::Mitchell:
+        return "mitchell";
+    case Filter::Lanczos3:
+        return "lanczos3";
+    default:
+        return "";
     }
 }
 
@@ -106,8 +112,9 @@ inline std::string oiioHint(const Difference& d, const cg::Grid& got, int inW, i
     if (d.largest > 2e-4 && d.largest < 2.5 / 255)
         return where + ": differences of the order of 1/255 everywhere: is the intermediate of "
                        "the two passes rounded to 8 bits? Keep it in full precision (§19.6)";
-    return where + ": check the pixel centres (Task 19.1, (i + 1/2) in / out - 1/2), the "
-                   "kernel's scale (Task 19.2) and the weights' sum (Task 19.3) first; input " +
+    return where +
+           ": check the pixel centres (Task 19.1, (i + 1/2) in / out - 1/2), the "
+           "kernel's scale (Task 19.2) and the weights' sum (Task 19.3) first; input " +
            std::to_string(inW) + " x " + std::to_string(inH) + " (§19.2-19.5)";
 }
 

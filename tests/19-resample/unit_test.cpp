@@ -44,12 +44,13 @@ TEST(Unit, Task1_WorkedPositions) {
         int i, in, out;
         double want;
     };
-    for (Case c : {Case{0, 4, 2, 0.5}, Case{1, 4, 2, 2.5}, Case{0, 2, 4, -0.25},
-                   Case{1, 2, 4, 0.25}, Case{3, 2, 4, 1.25}, Case{0, 3, 1, 1.0},
-                   Case{2, 5, 3, 11.0 / 3.0}}) {
+    for (Case c :
+         {Case{0, 4, 2, 0.5}, Case{1, 4, 2, 2.5}, Case{0, 2, 4, -0.25}, Case{1, 2, 4, 0.25},
+          Case{3, 2, 4, 1.25}, Case{0, 3, 1, 1.0}, Case{2, 5, 3, 11.0 / 3.0}}) {
         const double got = sourcePosition(c.i, c.in, c.out);
         std::string why = hint;
-        if (std::fabs(got - (c.want + 0.5)) < 1e-12 || std::fabs(got - c.i * double(c.in) / c.out) < 1e-12)
+        if (std::fabs(got - (c.want + 0.5)) < 1e-12 ||
+            std::fabs(got - c.i * double(c.in) / c.out) < 1e-12)
             why = "off by a half pixel: that is i in / out (or the centre without the - 1/2), the "
                   "classic half-pixel shift, which moves the picture and breaks its symmetry; "
                   "centres map to centres, (i + 1/2) in / out - 1/2 (§19.2)";
@@ -173,8 +174,8 @@ TEST(Unit, Task4_ConstantStaysConstant) {
                 ASSERT_EQ(got.size(), size_t(out)) << "(§19.2)";
                 for (double v : got)
                     ASSERT_NEAR(v, 0.7, 1e-12)
-                        << cg::Kernel{f}.name() << ", " << cg::borderName(b) << ", 11 -> "
-                        << out << ": got " << show(got)
+                        << cg::Kernel{f}.name() << ", " << cg::borderName(b) << ", 11 -> " << out
+                        << ": got " << show(got)
                         << "; the weights should sum to 1 (Task 19.3) (§19.4)";
             }
 }
@@ -209,18 +210,18 @@ TEST(Unit, Task5_MatchesOpenImageIO) {
         std::vector<Filter> filters;
     };
     const std::vector<Filter> smooth = {Filter::Tent, Filter::Mitchell, Filter::Lanczos3};
-    for (const Case& c : {Case{37, 29, 85, 67, smooth}, Case{37, 29, 12, 9, smooth},
-                          Case{37, 29, 74, 10, smooth}, Case{37, 29, 13, 11, smooth},
-                          Case{36, 24, 72, 48, kSharedFilters}, Case{36, 24, 12, 8, kSharedFilters},
-                          Case{36, 24, 108, 12, kSharedFilters}}) {
+    for (const Case& c :
+         {Case{37, 29, 85, 67, smooth}, Case{37, 29, 12, 9, smooth}, Case{37, 29, 74, 10, smooth},
+          Case{37, 29, 13, 11, smooth}, Case{36, 24, 72, 48, kSharedFilters},
+          Case{36, 24, 12, 8, kSharedFilters}, Case{36, 24, 108, 12, kSharedFilters}}) {
         const cg::Grid in = randomGrid(c.inW, c.inH, 1905 + uint64_t(c.inW));
         for (Filter f : c.filters) {
             const cg::Grid got = resize(in, c.w, c.h, cg::Kernel{f}, Border::Clamp);
             const Difference d = largestDifference(got, oiioResize(in, c.w, c.h, f));
             EXPECT_LE(d.largest, kOiioTolerance)
-                << cg::Kernel{f}.name() << ", " << c.inW << " x " << c.inH << " -> " << c.w
-                << " x " << c.h << ", against OpenImageIO's resize (largest difference "
-                << d.largest << "): " << oiioHint(d, got, c.inW, c.inH);
+                << cg::Kernel{f}.name() << ", " << c.inW << " x " << c.inH << " -> " << c.w << " x "
+                << c.h << ", against OpenImageIO's resize (largest difference " << d.largest
+                << "): " << oiioHint(d, got, c.inW, c.inH);
         }
     }
 }
