@@ -1,10 +1,10 @@
-// Lab 19-resample driver (given): enlarges a test card by each kernel and shrinks a zone plate by
-// each, through your resize, measures the aliasing the shrink leaves, and resizes a picture of
-// yours (or the test card) by --factor. With --study it holds every kernel against the ideal
-// band-limited answer and times it.
+// Lab 19-resample driver (given): draws your weights as a matrix, enlarges a test card by each
+// kernel and shrinks a zone plate by each, through your resize, measures the aliasing the shrink
+// leaves, and resizes a picture of yours (or the test card) by --factor. With --study it holds
+// every kernel against the ideal band-limited answer and times it.
 //
 // clang-format off
-//   tools/labs run 19-resample                    out/19-resample/*.png: three pictures
+//   tools/labs run 19-resample                    out/19-resample/*.png: four pictures
 //   tools/labs run 19-resample -- --input photo.png --factor 0.3 --filter lanczos3
 //   tools/labs run 19-resample -- --window --factor 6   resized.png in a window
 //   tools/labs run 19-resample -- --study         also study.csv, study.png, study_enlarge.png
@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
         const cg::Kernel chosen = cg::kernelNamed(filterName);
         const cg::Border border = cg::parseBorder(borderName);
 
-        std::optional<cg::Image> enlarged, shrunk, resized;
+        std::optional<cg::Image> weights, enlarged, shrunk, resized;
+        tasks.attempt("weights.png", [&] { weights = cg::toImage(weightsPicture()); });
         tasks.attempt("enlarged.png", [&] { enlarged = cg::toImage(enlargedPicture()); });
         tasks.attempt("shrunk.png", [&] { shrunk = cg::toImage(shrunkPicture()); });
         tasks.attempt("resized.png",
@@ -115,8 +116,8 @@ int main(int argc, char** argv) {
         const fs::path out(flags.out);
         fs::create_directories(out);
         for (auto [name, image] :
-             {std::pair{"enlarged.png", &enlarged}, std::pair{"shrunk.png", &shrunk},
-              std::pair{"resized.png", &resized}}) {
+             {std::pair{"weights.png", &weights}, std::pair{"enlarged.png", &enlarged},
+              std::pair{"shrunk.png", &shrunk}, std::pair{"resized.png", &resized}}) {
             if (!*image) continue;
             cg::saveImage(**image, (out / name).string());
             if (!flags.quiet) std::printf("wrote %s\n", (out / name).c_str());

@@ -77,6 +77,33 @@ inline cg::ZonePlate inputPlate(int outSize, int factor) {
     return cg::ZonePlate{outSize * factor, 1.0 / factor};
 }
 
+// weights.png: the resize as a matrix (§19.4): row i holds output sample i's weights over the
+// input samples (Task 19.3), lanczos3, for a shrink of 40 samples to 15 (left: a band that is
+// 40/15 samples wide, sliding by 40/15 a row) and an enlargement of 15 to 40 (right: 6 taps a
+// row, sliding by 15/40). Grey 1/4 is a weight of 0, white 1, darker than the ground negative;
+// each weight is drawn as a 4 x 4 block. Taps past the ends are folded in by the clamp border.
+inline cg::Grid weightsPicture() {
+    constexpr int block = 4;
+    std::vector<cg::Grid> panels;
+    for (auto [in, out] : {std::pair{40, 15}, std::pair{15, 40}}) {
+        cg::Grid m(in * block, out * block, 0.25);
+        for (int i = 0; i < out; ++i) {
+            const Weights w = weightsFor(cg::Kernel{cg::Filter::Lanczos3}, i, in, out);
+            std::vector<double> row(size_t(in), 0.0);
+            for (size_t k = 0; k < w.weights.size(); ++k)
+                row[size_t(cg::borderIndex(w.first + long(k), in, cg::Border::Clamp))] +=
+                    w.weights[k];
+            for (int j = 0; j < in; ++j)
+                for (int y = 0; y < block; ++y)
+                    for (int x = 0; x < block; ++x)
+                        m.at(j * block + x, i * block + y) =
+                            std::clamp(0.25 + 0.75 * row[size_t(j)], 0.0, 1.0);
+        }
+        panels.push_back(m);
+    }
+    return strip(panels);
+}
+
 // enlarged.png: the test card, then the card enlarged 4 times by each kernel, the border
 // clamped (Task 19.5). The card is shown at its own size in the first panel.
 inline cg::Grid enlargedPicture() {

@@ -277,6 +277,14 @@ TEST(Unit, Task5_ShrinkDoesNotAlias) {
 
 // ---------------------------------------------------------------- Images
 
+TEST(Images, Task3_WeightsTable) {
+    cg::testing::expectMatchesReference(
+        "weights", cg::toImage(weightsPicture()),
+        "lanczos3's weights for 40 -> 15 and 15 -> 40 as a matrix: each row's band should be "
+        "centred on (i + 1/2) in / out - 1/2 (Task 19.1), 40/15 times wider when shrinking "
+        "(Task 19.2) and sum to 1 (§19.4)");
+}
+
 TEST(Images, Task5_Enlarged) {
     cg::testing::expectMatchesReference(
         "enlarged", cg::toImage(enlargedPicture()),
