@@ -7,12 +7,12 @@
 
 using namespace resampletest;
 
-// Guards against: drift at factors near 1, where a half-pixel shift or a scale that jumps at 1
-// moves the picture by up to half a pixel at its far end. 1000 -> 1001 (scale 1) and 1000 ->
-// 999 (scale 1000/999). Tent and mitchell reproduce a linear signal exactly at scale 1 (their
-// weights' first moment is 0 at every phase), so a ramp f[j] = j enlarged comes back as u(i)
-// away from the clamped ends; and every shared kernel against OpenImageIO, on a slow wave (its
-// float positions are off by up to 1e-4 pixel at 1000 pixels: a slow wave keeps that below
+// Guards against: centres off by a small constant at factors near 1, where the half-pixel shift
+// is (1 - in/out)/2 = 5e-4 of a pixel, and a scale that jumps at 1. 1000 -> 1001 (scale 1) and
+// 1000 -> 999 (scale 1000/999). Tent and mitchell reproduce a linear signal exactly at scale 1
+// (their weights' first moment is 0 at every phase), so a ramp f[j] = j enlarged comes back as
+// u(i) away from the clamped ends; and every shared kernel against OpenImageIO, on a slow wave
+// (its float positions are off by up to 1e-4 pixel at 1000 pixels: a slow wave keeps that below
 // the tolerance).
 TEST(Extremes, Task4_FactorsNearOne) {
     Signal ramp(1000);
@@ -28,7 +28,8 @@ TEST(Extremes, Task4_FactorsNearOne) {
                 << cg::Kernel{f}.name() << ", 1000 -> 1001, output " << i
                 << ": a ramp should come back as the input position u = (i + 1/2) in / out - 1/2 "
                    "= "
-                << u << "; a half-pixel shift is off by about 1/2 (Task 19.1) (§19.2)";
+                << u << "; centres off by a constant: the half-pixel shift is off by (1 - in / "
+                << "out) / 2 (Task 19.1) (§19.2)";
         }
     }
     Signal wave(1000);
@@ -118,7 +119,7 @@ TEST(Extremes, Task5_OddSizesNonIntegerRatios) {
 }
 
 // Guards against: the border read wrongly when the kernel reaches far past a small image (a
-// 3-pixel image shrunk to 1 by lanczos3 reads 9 samples past each end): each mode against the
+// 3-pixel image shrunk to 1 by lanczos3 reads 8 samples past each end): each mode against the
 // sum written out with the framework's border indexing.
 TEST(Extremes, Task4_KernelFarPastTheEnds) {
     const Signal s = {0.2, 0.9, 0.4};
