@@ -90,9 +90,9 @@ inline cg::Grid weightsPicture() {
         for (int i = 0; i < out; ++i) {
             const Weights w = weightsFor(cg::Kernel{cg::Filter::Lanczos3}, i, in, out);
             std::vector<double> row(size_t(in), 0.0);
-            for (size_t k = 0; k < w.weights.size(); ++k)
-                row[size_t(cg::borderIndex(w.first + long(k), in, cg::Border::Clamp))] +=
-                    w.weights[k];
+            long j = w.first; // the input index of each weight in turn
+            for (double weight : w.weights)
+                row[size_t(cg::borderIndex(j++, in, cg::Border::Clamp))] += weight;
             for (int j = 0; j < in; ++j)
                 for (int y = 0; y < block; ++y)
                     for (int x = 0; x < block; ++x)
