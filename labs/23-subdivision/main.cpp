@@ -78,7 +78,7 @@ double distanceToLimit(const ControlMesh& mesh) {
 
 std::size_t triangleCount(const ControlMesh& mesh) {
     std::size_t n = 0;
-    for (const std::vector<int>& face : mesh.faces)
+    for (const auto& face : mesh.faces)
         n += face.size() - 2;
     return n;
 }

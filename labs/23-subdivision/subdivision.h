@@ -110,7 +110,7 @@ ControlMesh refine(const ControlMesh& mesh);
 inline std::size_t refinedFaceCount(const ControlMesh& mesh, int levels) {
     if (levels <= 0) return mesh.faces.size();
     std::size_t faces = 0;
-    for (const std::vector<int>& face : mesh.faces)
+    for (const auto& face : mesh.faces)
         faces += face.size();
     for (int level = 1; level < levels; ++level)
         faces = faces > SIZE_MAX / 4 ? SIZE_MAX : faces * 4;

@@ -106,14 +106,14 @@ inline Signal referenceConvolve(const Signal& f, const Taps& h, Border border) {
 
 inline cg::Grid referenceConvolve2D(const cg::Grid& image, const cg::Grid& kernel, int ox, int oy,
                                     Border border) {
-    cg::Grid out(image.width, image.height);
+    cg::Grid filtered(image.width, image.height);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
             for (int v = 0; v < kernel.height; ++v)
                 for (int u = 0; u < kernel.width; ++u)
-                    out.at(x, y) +=
+                    filtered.at(x, y) +=
                         kernel.at(u, v) * cg::sampleAt(image, x - (u - ox), y - (v - oy), border);
-    return out;
+    return filtered;
 }
 
 inline cg::Grid outerProduct(const Taps& horizontal, const Taps& vertical) {

@@ -91,21 +91,21 @@ inline std::vector<TestEdge> testEdges(const ControlMesh& m) {
 inline subdiv::EdgeTable testEdgeTable(const ControlMesh& m) {
     const std::vector<TestEdge> edges = testEdges(m);
     subdiv::EdgeTable t;
-    std::map<std::pair<int, int>, int> index;
+    std::map<std::pair<int, int>, int> edgeAt;
     for (const TestEdge& e : edges) {
         bool crease = false;
         for (const auto& c : m.creases)
             crease |= std::min(c[0], c[1]) == e.a && std::max(c[0], c[1]) == e.b;
-        index[{e.a, e.b}] = int(t.edges.size());
+        edgeAt[{e.a, e.b}] = int(t.edges.size());
         t.edges.push_back({{e.a, e.b},
                            {e.faces[0], e.faces.size() > 1 ? e.faces[1] : -1},
                            crease || e.faces.size() == 1});
     }
     for (const std::vector<int>& face : m.faces) {
         t.faceEdges.emplace_back();
-        for (std::size_t i = 0; i < face.size(); ++i) {
-            const int a = face[i], b = face[(i + 1) % face.size()];
-            t.faceEdges.back().push_back(index.at({std::min(a, b), std::max(a, b)}));
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            t.faceEdges.back().push_back(edgeAt.at({std::min(a, b), std::max(a, b)}));
         }
     }
     return t;

@@ -106,13 +106,13 @@ TEST(Unit, Task2_FaceEdgesRunCornerToCorner) {
     for (std::size_t f = 0; f < tower.faces.size(); ++f) {
         const std::vector<int>& face = tower.faces[f];
         ASSERT_EQ(t.faceEdges[f].size(), face.size()) << "face " << f << ": one edge per corner";
-        for (std::size_t i = 0; i < face.size(); ++i) {
-            const int a = face[i], b = face[(i + 1) % face.size()];
-            const int e = t.faceEdges[f][i];
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            const int e = t.faceEdges[f][k];
             ASSERT_TRUE(e >= 0 && std::size_t(e) < t.edges.size());
             EXPECT_EQ(t.edges[std::size_t(e)].v,
                       (std::array<int, 2>{std::min(a, b), std::max(a, b)}))
-                << "face " << f << ", corner " << i
+                << "face " << f << ", corner " << k
                 << ": faceEdges[f][i] is the edge from corner i to corner i + 1";
         }
     }
