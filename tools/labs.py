@@ -8,6 +8,7 @@ pictures; `mutant LAB NAME --from COPY` writes a mutant from an edited copy of a
 `gallery` shows every solution.
 """
 import argparse
+import functools
 import html
 import json
 import re
@@ -598,6 +599,7 @@ def meaningful(line):
     return t if len(t) >= 8 and not t.startswith("//") and t.strip("{}(); ") else None
 
 
+@functools.lru_cache(maxsize=None)  # read once per run: the solutions do not change during one
 def solution_lines():
     """Each solution's answer key: the lines of its task bodies that the starter does not have.
     Returns (long lines, runs of three consecutive lines), each mapped to its solution file."""
@@ -616,11 +618,25 @@ def solution_lines():
     return singles, runs
 
 
+def line_leak(text):
+    """What of a file's text is an answer-key line as the release refuses it ("'...' from
+    solutions/LAB/FILE", or "three lines from ..."), or None."""
+    singles, runs = solution_lines()
+    lines = [l for l in map(meaningful, text.splitlines()) if l]
+    hit = next((l for l in lines if l in singles), None)
+    if hit:
+        return f"'{hit[:60]}' from {singles[hit]}"
+    run = next((tuple(lines[i:i + 3]) for i in range(len(lines) - 2)
+                if tuple(lines[i:i + 3]) in runs), None)
+    if run:
+        return f"three lines from {runs[run]}, starting '{run[0][:50]}'"
+    return None
+
+
 def solution_leaks(dest):
     """Files under dest holding a long answer-key line, or three answer-key lines in a row: a
     function body from solutions/, not a generic line like 'return {};' that a driver may share;
     or, names and layout aside, a long run of a solution function's tokens (token_leak)."""
-    singles, runs = solution_lines()
     leaks = []
     for f in sorted(Path(dest).rglob("*")):
         if not f.is_file() or f.suffix.lower() in (".png", ".exr", ".zip"):
@@ -629,16 +645,9 @@ def solution_leaks(dest):
             text = f.read_text(encoding="utf-8")
         except UnicodeDecodeError:
             continue
-        lines = [l for l in map(meaningful, text.splitlines()) if l]
-        hit = next((l for l in lines if l in singles), None)
+        hit = line_leak(text)
         if hit:
-            leaks.append(f"{f.relative_to(dest)} contains '{hit[:60]}' from {singles[hit]}")
-            continue
-        run = next((tuple(lines[i:i + 3]) for i in range(len(lines) - 2)
-                    if tuple(lines[i:i + 3]) in runs), None)
-        if run:
-            leaks.append(f"{f.relative_to(dest)} contains three lines from {runs[run]}, "
-                         f"starting '{run[0][:50]}'")
+            leaks.append(f"{f.relative_to(dest)} contains {hit}")
             continue
         leak = token_leak(given_code(f, text))
         if leak:
@@ -2733,9 +2742,15 @@ def given_files(root):
 
 
 def leak_problems(root):
-    """(one line per given file that holds a solution function's logic, files checked)."""
+    """(one line per given file that holds a solution's line as the release refuses it, or a
+    solution function's logic, files checked)."""
     problems, codes = [], given_files(root)
     for f, toks in codes.items():
+        # The release's own rule first, so a lab's check finds what `tools/labs release` would
+        # refuse (it is run on the whole kit only by meta.release).
+        hit = line_leak((root / f).read_text(encoding="utf-8"))
+        if hit:
+            problems.append(f"{f}: contains {hit}, which tools/labs release refuses")
         leak = token_leak(toks)
         if leak:
             line, _, sol, func = leak
@@ -2756,7 +2771,8 @@ def meta_leaks(args):
                                          "leaks")
     run, where = longest_shared_run(given_files(root), below=LEAK_RUN)
     write_meta(args, "leaks", "kit", not problems,
-               f"{count} given files with code, none holds {LEAK_RUN} tokens in a row of a "
+               f"{count} given files with code, none holds an answer-key line the release would "
+               f"refuse or {LEAK_RUN} tokens in a row of a "
                f"solution function's body (names and layout aside); the most any shares is "
                f"{run} ({where})" if not problems else f"{len(problems)} leak(s)", checks=count)
 
