@@ -208,6 +208,19 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/18-sampling)
         PICTURE zoneplate.png)
 endif()
 
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/20-texturing)
+    cg_add_lab(20-texturing
+        TITLE   "Textures: nearest, bilinear and trilinear lookup, MIP levels from derivatives, wrap modes, bump and environment maps, Perlin noise"
+        HEADER  texture.h
+        STUDENT texture.cpp
+        GIVEN   perlin_table.cpp study.cpp
+        LIBS    cg_border
+        TEST_LIBS OpenImageIO::OpenImageIO
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST board.png --width 64
+        PICTURE plane.png)
+endif()
+
 cg_add_lab(22-splines
     TITLE   "Spline curves: Hermite, Bezier, Catmull-Rom and its parameterizations, B-splines, subdivision"
     HEADER  splines.h
