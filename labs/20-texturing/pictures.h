@@ -120,7 +120,9 @@ inline cg::Grid zonePlateTexture() {
 }
 
 // The zone-plate texture shrunk 4 times, seen head on: pixel (x, y) of 128 x 128 looks up the
-// centre of its 4 x 4 texels, derivatives 1/128 (times `footprint`). It is then the 128-pixel
+// point a third of a pixel right of and below its centre, derivatives 1/128 (times
+// `footprint`). (At the centre itself levels 0 to 2 would agree: bilinear there averages the
+// same 4 x 4 block of texels on each, and the level blend would not show.) It is then the 128-pixel
 // zone plate cg::ZonePlate{128, 1.0}, 1 cycle a pixel at the edges, so cg::measureAliasing
 // measures what each filter let through above Nyquist.
 inline cg::Grid shrunkPlate(const Pyramid& plate, Filter filter, double footprint = 1.0) {
@@ -128,7 +130,8 @@ inline cg::Grid shrunkPlate(const Pyramid& plate, Filter filter, double footprin
     const float step = float(footprint / kPlateSize);
     for (int y = 0; y < kPlateSize; ++y)
         for (int x = 0; x < kPlateSize; ++x) {
-            const glm::vec2 uv((x + 0.5f) / kPlateSize, (y + 0.5f) / kPlateSize);
+            const glm::vec2 uv((x + 0.5f + 1.0f / 3) / kPlateSize,
+                               (y + 0.5f + 1.0f / 3) / kPlateSize);
             g.at(x, y) = lookUp(plate, filter, uv, Derivatives{step, 0, 0, step}, Border::Clamp);
         }
     return g;

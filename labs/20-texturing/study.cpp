@@ -20,7 +20,8 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
         double footprint;
     };
     const std::vector<Run> runs = {{Filter::Nearest, 1.0},   {Filter::Bilinear, 1.0},
-                                   {Filter::Trilinear, 0.5}, {Filter::Trilinear, 1.0},
+                                   {Filter::Trilinear, 0.5}, {Filter::Trilinear, 0.75},
+                                   {Filter::Trilinear, 1.0}, {Filter::Trilinear, 1.5},
                                    {Filter::Trilinear, 2.0}, {Filter::Trilinear, 4.0}};
     cg::CsvTable csv({"filter", "footprint", "aliased", "passband", "ms"});
     cg::LogLogPlot plot("A 512-texel zone plate shrunk to 128 pixels: time against aliasing",
@@ -40,18 +41,16 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
         csv.addRow({filterName(r.filter), cg::CsvTable::number(r.footprint),
                     cg::CsvTable::number(a.aliased), cg::CsvTable::number(a.passband),
                     cg::CsvTable::number(seconds * 1e3)});
-        const std::string name = r.filter == Filter::Trilinear
-                                     ? "trilinear x" + cg::CsvTable::number(r.footprint)
-                                     : filterName(r.filter);
-        plot.add(name, {std::max(a.aliased, 1e-6)}, {seconds * 1e3});
+        if (r.filter != Filter::Trilinear)
+            plot.add(filterName(r.filter), {std::max(a.aliased, 1e-6)}, {seconds * 1e3});
         if (r.filter == Filter::Trilinear)
             tx.push_back(std::max(a.aliased, 1e-6)), ty.push_back(seconds * 1e3);
         if (!quiet)
             std::printf("  %-10s %9.2f %10.3g %10.4f %10.3f\n", filterName(r.filter), r.footprint,
                         a.aliased, a.passband, seconds * 1e3);
     }
-    plot.add("trilinear by footprint", tx, ty);
-    plot.setLegendCorner(cg::Corner::TopRight);
+    plot.add("trilinear, footprint x1/2 to x4", tx, ty);
+    plot.setLegendCorner(cg::Corner::BottomLeft);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 800, 560);
     std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
