@@ -16,8 +16,14 @@ TEST(Extremes, Task1_HugeCoordinatesOnANonPowerOfTwoTexture) {
     cg::Grid g(200, 1);
     for (int i = 0; i < 200; ++i)
         g.at(i, 0) = i;
+    // For the record (not a check: a later OpenImageIO may form it in double), what its
+    // TextureSystem reads there: 2.4.7 reads texels 64, 16, 136, 136 for 62, 12, 137, 137.
+    const OiioTexture oiio = makeOiioTexture(g, "huge200");
     int floatWrong = 0;
     for (float u : {1.0e6f + 0.3125f, 1.0e6f + 0.0625f, -1.0e6f - 0.3125f, 999999.6875f}) {
+        std::printf("  u = %.4f on 200 texels: texel %ld; OpenImageIO's TextureSystem reads %g\n",
+                    double(u), ((long(std::floor(double(u) * 200)) % 200) + 200) % 200,
+                    oiioLookup(oiio, OiioMode::Closest, {u, 0.5f}, Derivatives{}, Border::Wrap));
         const double exact = double(u) * 200; // exact: 24 bits times 8 bits
         const long want = ((long(std::floor(exact)) % 200) + 200) % 200;
         const long inFloat = ((long(std::floor(u * 200.0f)) % 200) + 200) % 200;
