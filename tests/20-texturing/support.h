@@ -91,15 +91,14 @@ enum class OiioMode { Closest, Bilinear, Trilinear };
 
 inline double oiioLookup(const OiioTexture& t, OiioMode mode, glm::vec2 uv, const Derivatives& d,
                          Border border) {
-    // One texture system for the process (2.2 and 2.4 hand out a raw pointer), destroyed at
-    // exit so that the leak checker stays quiet.
-    struct Holder {
+    // One texture system for the process (2.2 and 2.4 hand out a raw pointer), never destroyed:
+    // 2.4.7's TextureSystem::destroy deletes it through the wrong type (AddressSanitizer:
+    // new-delete-type-mismatch). The pointer stays reachable, so the leak checker is quiet.
+    static OIIO::TextureSystem* const system = [] {
         OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
-        Holder() { ts->attribute("gray_to_rgb", 0); }
-        ~Holder() { OIIO::TextureSystem::destroy(ts); }
-    };
-    static Holder holder;
-    OIIO::TextureSystem* system = holder.ts;
+        ts->attribute("gray_to_rgb", 0);
+        return ts;
+    }();
     OIIO::TextureOpt opt;
     opt.swrap = opt.twrap = oiioWrap(border);
     opt.interpmode = mode == OiioMode::Closest ? OIIO::TextureOpt::InterpClosest
