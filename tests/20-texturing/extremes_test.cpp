@@ -108,7 +108,7 @@ TEST(Extremes, Task4_HugeDerivativesClampToTheCoarsest) {
 // 2 with weight 2 (0.6) - 1 = 0.2. (With 10 / 4 = 2.5 for level 2 the weight would be 0.5.)
 TEST(Extremes, Task4_NonPowerOfTwoLevelsUseTheirOwnSize) {
     const Pyramid p = mipPyramid(cg::Grid(12, 10, 0.5));
-    const LevelBlend b = mipLevels(p, Derivatives{0.3f, 0, 0, 0.3f});
+    const LevelBlend b = mipLevels(p, Derivatives{0.3f, 0.3f, -0.3f, 0.3f});
     EXPECT_TRUE(b.fine == 1 && b.coarse == 2)
         << "levels 1 and 2, got " << b.fine << " and " << b.coarse << " (§20.7)";
     EXPECT_NEAR(b.coarseWeight, 0.2, 1e-6)

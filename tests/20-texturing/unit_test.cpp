@@ -213,13 +213,14 @@ TEST(Unit, Task3_NonPowerOfTwoSizesAndMean) {
 
 // ---------------------------------------------------------------- Task 20.4
 
-// A 16 x 16 pyramid (16, 8, 4, 2, 1): f = 1.5 / 16 is r_0 = 1.5, r_1 = 0.75: levels 0 and 1,
-// weight 2 (0.75) - 1 = 0.5; f = 1 / 16 fits level 0 (magnification); f = 2 / 16 is r_1 = 1
+// A 16 x 16 pyramid (16, 8, 4, 2, 1), every derivative of size f (so that which one is taken
+// does not matter here; the next test asks that): f = 1.5 / 16 is r_0 = 1.5, r_1 = 0.75: levels 0
+// and 1, weight 2 (0.75) - 1 = 0.5; f = 1 / 16 fits level 0 (magnification); f = 2 / 16 is r_1 = 1
 // exactly: level 1 entire; f = 3 / 16 is r_2 = 0.75: levels 1 and 2, 0.5.
 TEST(Unit, Task4_LevelsWorked) {
     const Pyramid p = mipPyramid(cg::Grid(16, 16, 0.5));
     const auto check = [&](float f, int fine, int coarse, double weight) {
-        const LevelBlend b = mipLevels(p, Derivatives{f, 0, 0, f});
+        const LevelBlend b = mipLevels(p, Derivatives{f, -f, f, f}); // all four of size f
         const bool offByOne = b.fine == fine + 1 || b.coarse == coarse + 1 || b.fine == fine - 1 ||
                               b.coarse == coarse - 1;
         EXPECT_TRUE(b.fine == fine && b.coarse == coarse)
