@@ -68,6 +68,23 @@ Grid::Grid(int w, int h, double fill) : width(w), height(h) {
     values.assign(size_t(w) * size_t(h), fill);
 }
 
+Grid sideBySide(const std::vector<Grid>& panels, int gap, double fill) {
+    int width = -gap, height = 0;
+    for (const Grid& p : panels) {
+        width += p.width + gap;
+        height = std::max(height, p.height);
+    }
+    Grid out(std::max(width, 0), height, fill);
+    int left = 0;
+    for (const Grid& p : panels) {
+        const int top = (height - p.height) / 2;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x) out.at(left + x, top + y) = p.at(x, y);
+        left += p.width + gap;
+    }
+    return out;
+}
+
 Image toImage(const Grid& grid, double lo, double hi) {
     Image image(grid.width, grid.height, 3);
     for (int y = 0; y < grid.height; ++y)

@@ -13,23 +13,6 @@ constexpr int kCardSize = 64;   // the test card, pixels
 constexpr int kPlateSize = 128; // the zone plate's default size, pixels
 constexpr int kSupersamples = 5;
 
-// Panels side by side, 2 white pixels apart; panels of different heights are centred.
-inline cg::Grid strip(const std::vector<cg::Grid>& panels) {
-    int width = -2, height = 0;
-    for (const cg::Grid& p : panels)
-        width += p.width + 2, height = std::max(height, p.height);
-    cg::Grid out(std::max(width, 0), height, 1.0);
-    int left = 0;
-    for (const cg::Grid& p : panels) {
-        const int top = (height - p.height) / 2;
-        for (int y = 0; y < p.height; ++y)
-            for (int x = 0; x < p.width; ++x)
-                out.at(left + x, top + y) = p.at(x, y);
-        left += p.width + 2;
-    }
-    return out;
-}
-
 // The test card (made directly, without your code): a dark ground, a white square in the top
 // left corner touching two edges (where the border modes differ), a light disc, a one-pixel
 // line near the right edge and a ramp along the bottom.
@@ -53,7 +36,7 @@ inline cg::Grid bordersPicture() {
     std::vector<cg::Grid> panels;
     for (cg::Border b : cg::kBorders)
         panels.push_back(filterSeparable(testCard(), taps, taps, b));
-    return strip(panels);
+    return cg::sideBySide(panels);
 }
 
 // kernels.png: the test card, then the card filtered by each kernel at scale 3 (box, tent,
@@ -64,7 +47,7 @@ inline cg::Grid kernelsPicture() {
         const Taps taps = discreteKernel(cg::Kernel{f}, 3.0);
         panels.push_back(filterSeparable(testCard(), taps, taps, cg::Border::Clamp));
     }
-    return strip(panels);
+    return cg::sideBySide(panels);
 }
 
 // The zone plate's panels: point sampling (one sample per pixel, no prefilter), then the box,
@@ -96,7 +79,7 @@ inline cg::Grid zonePlatePicture(const cg::ZonePlate& plate = {kPlateSize, 1.0})
     std::vector<cg::Grid> panels;
     for (const PlatePanel& p : platePanels())
         panels.push_back(samplePlate(plate, p));
-    return strip(panels);
+    return cg::sideBySide(panels);
 }
 
 } // namespace sampling

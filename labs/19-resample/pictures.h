@@ -23,23 +23,6 @@ inline const std::vector<cg::Filter>& pictureFilters() {
     return f;
 }
 
-// Panels side by side, 2 white pixels apart; panels of different heights are centred.
-inline cg::Grid strip(const std::vector<cg::Grid>& panels) {
-    int width = -2, height = 0;
-    for (const cg::Grid& p : panels)
-        width += p.width + 2, height = std::max(height, p.height);
-    cg::Grid out(std::max(width, 0), height, 1.0);
-    int left = 0;
-    for (const cg::Grid& p : panels) {
-        const int top = (height - p.height) / 2;
-        for (int y = 0; y < p.height; ++y)
-            for (int x = 0; x < p.width; ++x)
-                out.at(left + x, top + y) = p.at(x, y);
-        left += p.width + 2;
-    }
-    return out;
-}
-
 // The test card: a dark ground, a white square touching the top and left edges (where the
 // border mode matters), a one-pixel vertical line, a one-pixel checkerboard patch (the highest
 // frequency a grid holds) and a light disc.
@@ -101,7 +84,7 @@ inline cg::Grid weightsPicture() {
         }
         panels.push_back(m);
     }
-    return strip(panels);
+    return cg::sideBySide(panels);
 }
 
 // enlarged.png: the test card, then the card enlarged 4 times by each kernel, the border
@@ -112,7 +95,7 @@ inline cg::Grid enlargedPicture() {
     for (cg::Filter f : pictureFilters())
         panels.push_back(resize(card, kEnlarge * kCardSize, kEnlarge * kCardSize, cg::Kernel{f},
                                 cg::Border::Clamp));
-    return strip(panels);
+    return cg::sideBySide(panels);
 }
 
 // shrunk.png: a 256 x 256 zone plate (1/4 cycle per pixel at its edges) shrunk to 64 x 64 by
@@ -122,7 +105,7 @@ inline cg::Grid shrunkPicture() {
     std::vector<cg::Grid> panels;
     for (cg::Filter f : pictureFilters())
         panels.push_back(resize(input, kPlateOut, kPlateOut, cg::Kernel{f}, cg::Border::Clamp));
-    return strip(panels);
+    return cg::sideBySide(panels);
 }
 
 // A colour picture resized channel by channel (alpha too, if it has one), through your resize.

@@ -37,22 +37,6 @@ inline double lookUp(const Pyramid& pyramid, Filter filter, glm::vec2 uv, const 
     return trilinear(pyramid, uv, d, border);
 }
 
-// Panels side by side, 2 white pixels apart.
-inline cg::Grid strip(const std::vector<cg::Grid>& panels) {
-    int width = -2, height = 0;
-    for (const cg::Grid& p : panels)
-        width += p.width + 2, height = std::max(height, p.height);
-    cg::Grid out(std::max(width, 0), height, 1.0);
-    int left = 0;
-    for (const cg::Grid& p : panels) {
-        for (int y = 0; y < p.height; ++y)
-            for (int x = 0; x < p.width; ++x)
-                out.at(left + x, y) = p.at(x, y);
-        left += p.width + 2;
-    }
-    return out;
-}
-
 // The checkerboard texture (made directly): 8 x 8 squares of 8 x 8 texels, 0.9 and 0.1.
 inline cg::Grid checkerboard() {
     cg::Grid g(kBoardTexels, kBoardTexels);
@@ -102,7 +86,7 @@ inline cg::Grid planePicture(const Pyramid& texture, Filter filter, int w, int h
 // (Tasks 20.1-20.4).
 inline cg::Grid planePanels() {
     const Pyramid board = mipPyramid(checkerboard());
-    return strip({planePicture(board, Filter::Nearest, kPlaneWidth, kPlaneHeight),
+    return cg::sideBySide({planePicture(board, Filter::Nearest, kPlaneWidth, kPlaneHeight),
                   planePicture(board, Filter::Bilinear, kPlaneWidth, kPlaneHeight),
                   planePicture(board, Filter::Trilinear, kPlaneWidth, kPlaneHeight),
                   planePicture(board, Filter::Trilinear, kPlaneWidth, kPlaneHeight, 4.0)});
@@ -140,7 +124,7 @@ inline cg::Grid shrunkPlate(const Pyramid& plate, Filter filter, double footprin
 // zoneplate.png: the shrunk zone plate by nearest, bilinear and trilinear (Tasks 20.1-20.4).
 inline cg::Grid zonePlatePanels() {
     const Pyramid plate = mipPyramid(zonePlateTexture());
-    return strip({shrunkPlate(plate, Filter::Nearest), shrunkPlate(plate, Filter::Bilinear),
+    return cg::sideBySide({shrunkPlate(plate, Filter::Nearest), shrunkPlate(plate, Filter::Bilinear),
                   shrunkPlate(plate, Filter::Trilinear)});
 }
 
@@ -215,7 +199,7 @@ inline cg::Grid surfacePanels() {
         const glm::dvec2 uv = latLong(reflectDirection(d, n));
         return bilinear(sky, glm::vec2(uv), Border::Wrap);
     });
-    return strip({colour, bumped, mirror});
+    return cg::sideBySide({colour, bumped, mirror});
 }
 
 } // namespace texturing

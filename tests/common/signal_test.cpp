@@ -135,4 +135,17 @@ TEST(Grid, ToImage) {
     EXPECT_THROW(cg::Grid(-1, 2), cg::InputError);
 }
 
+TEST(Signal, SideBySideCentresAndSpacesThePanels) {
+    const cg::Grid tall(2, 3, 0.0), flat(3, 1, 0.5);
+    const cg::Grid g = cg::sideBySide({tall, flat});
+    ASSERT_EQ(g.width, 2 + 2 + 3);
+    ASSERT_EQ(g.height, 3);
+    EXPECT_EQ(g.at(1, 2), 0.0);  // the tall panel, whole
+    EXPECT_EQ(g.at(2, 1), 1.0);  // the gap, white
+    EXPECT_EQ(g.at(4, 1), 0.5);  // the flat panel, on the middle row
+    EXPECT_EQ(g.at(4, 0), 1.0);  // above it, white
+    EXPECT_EQ(cg::sideBySide({}).width, 0);
+    EXPECT_EQ(cg::sideBySide({tall, tall}, 0).width, 4);
+}
+
 } // namespace

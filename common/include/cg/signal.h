@@ -36,6 +36,10 @@ struct Grid {
 // A grid as a grey picture: lo black, hi white, linear, clamped to [lo, hi].
 Image toImage(const Grid& grid, double lo = 0.0, double hi = 1.0);
 
+// Grids side by side, `gap` samples of `fill` apart, a shorter one centred vertically: one
+// picture of several signals (the labs' strips of variants).
+Grid sideBySide(const std::vector<Grid>& panels, int gap = 2, double fill = 1.0);
+
 // The continuous filter kernels of chapters 18 and 19, each at its natural size (scale 1, one
 // sample spacing), symmetric, zero outside [-radius, radius]:
 //   box       1 for |x| < 1/2, 1/2 at |x| = 1/2 (the mean of the two sides), radius 1/2;
