@@ -40,8 +40,9 @@ target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace)
 
 # Border-mode indexing (cg/border.h), a library of its own: the labs after 18 link it; lab 18,
 # whose students write it (Task 18.1), links it into its tests only (TEST_LIBS), as a reference.
+# It indexes by OpenImageIO's wrap modes.
 add_library(cg_border STATIC src/border.cpp)
-target_link_libraries(cg_border PUBLIC cg)
+target_link_libraries(cg_border PUBLIC cg PRIVATE OpenImageIO::OpenImageIO)
 
 # OpenGL for the shader labs (cg/gl.h): a headless context through EGL (Mesa's surfaceless
 # platform: no display, no GPU), render targets, shader programs, meshes; GL and EGL functions

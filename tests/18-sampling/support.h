@@ -1,5 +1,5 @@
 // Helpers shared by lab 18-sampling's tests: seeded random signals, FFTW's transforms (the
-// reference the DFT is held to), the framework's border indexing (cg/border.h, the reference for
+// reference the DFT is held to), the framework's border indexing (cg/border.h, by OpenImageIO's wrap modes: the reference for
 // Task 18.1 and for the direct sums below), and convolution written from its definition by that
 // indexing, for the checks of Tasks 18.2 and 18.4.
 #pragma once

@@ -45,14 +45,16 @@ TEST(Unit, Task1_WrapNegativeIndices) {
     }
 }
 
-// Every mode against the framework's cg::borderIndex for n = 1 ... 9, i = -40 ... 40.
+// Every mode against the framework's cg::borderIndex (OpenImageIO's wrap modes) for n = 1 ... 9,
+// i = -40 ... 40.
 TEST(Unit, Task1_MatchesTheFramework) {
     for (Border b : cg::kBorders)
         for (long n = 1; n <= 9; ++n)
             for (long i = -40; i <= 40; ++i) {
                 ASSERT_EQ(extendIndex(i, n, b), cg::borderIndex(i, n, b))
                     << cg::borderName(b) << ", index " << i << " of " << n
-                    << " samples (cg/signal.h defines each mode; §18.3)";
+                    << " samples, not as OpenImageIO's wrap modes index it (cg/signal.h defines "
+                    << "each mode; §18.3)";
             }
 }
 

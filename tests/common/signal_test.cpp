@@ -36,6 +36,12 @@ TEST(Border, OneSampleAndFarOutside) {
               4); // -1000000001 = -200000001 * 5 + 4
     EXPECT_EQ(cg::borderIndex(1000000003L, 5, Border::Mirror), 3); // 1000000003 mod 10 = 3
     EXPECT_THROW(cg::borderIndex(0, 0, Border::Clamp), cg::InputError);
+    // Beyond int (OpenImageIO indexes in int): brought within a period first, never overflowed.
+    EXPECT_EQ(cg::borderIndex(-1000000000007L, 4, Border::Wrap), 1); // -250000000002 * 4 + 1
+    EXPECT_EQ(cg::borderIndex(1000000000039L, 4, Border::Mirror), 0); // mod 8 = 7: 8 - 1 - 7
+    EXPECT_EQ(cg::borderIndex(1000000000039L, 4, Border::Clamp), 3);
+    EXPECT_EQ(cg::borderIndex(-1000000000039L, 4, Border::Zero), -1);
+    EXPECT_THROW(cg::borderIndex(0, 2000000000L, Border::Wrap), cg::InputError);
     const std::vector<double> s = {1, 2, 3};
     EXPECT_EQ(cg::sampleAt(s, -1, Border::Zero), 0.0);
     EXPECT_EQ(cg::sampleAt(s, -1, Border::Mirror), 1.0);

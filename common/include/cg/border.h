@@ -1,7 +1,7 @@
 // Border-mode indexing (library cg_border): which sample of a finite signal stands for an index
 // outside it, by the modes of cg/signal.h. For the labs after 18 (resampling, texturing), which
 // read past the edges of an image as lab 18 does; lab 18's students write it themselves (Task
-// 18.1), and its tests hold them to this.
+// 18.1), and its tests hold them to this, which indexes by OpenImageIO's wrap modes.
 #pragma once
 #include "cg/signal.h"
 #include <vector>
@@ -10,7 +10,7 @@ namespace cg {
 
 // The sample 0 ... n - 1 that index i stands for, or -1 where the border is Zero and i is
 // outside; any i, however far outside (a filter wider than the signal reads far past its
-// ends). Throws cg::InputError when n < 1.
+// ends). Throws cg::InputError when n < 1 or n > INT_MAX / 2 (OpenImageIO indexes in int).
 long borderIndex(long i, long n, Border border);
 
 // The signal's value at i (0 where borderIndex is -1).
