@@ -286,7 +286,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/24-implicits)
         HEADER  implicits.h
         STUDENT implicits.cpp
         GIVEN   grid.cpp scene.cpp pictures.cpp
-        LIBS    cg_mesh
+        LIBS    cg_mesh cg_eyeray
         TEST_LIBS cg_openvdb
         PICTURE traced.png
         BENCHMARK benchmark.cpp)
@@ -303,7 +303,7 @@ cg_add_lab(32-path-tracer
     HEADER  path_tracer.h
     STUDENT path_tracer.cpp
     GIVEN   tracer.cpp study.cpp
-    LIBS    cg_raytrace
+    LIBS    cg_raytrace cg_eyeray
     BENCHMARK benchmark.cpp
     DRIVER_LIBS cg_viewer
     WINDOW_TEST cornell.png --width 32 --height 32 --spp 4

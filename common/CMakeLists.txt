@@ -33,10 +33,15 @@ target_link_libraries(cg-viewer-demo PRIVATE cg_viewer)
 add_library(cg_raytrace STATIC src/raytrace.cpp)
 target_link_libraries(cg_raytrace PUBLIC cg PRIVATE embree)
 
+# Eye rays by GLM's unProject (cg/eye_ray.h), a library of its own: lab 15's students write
+# their own (Task 15.1), and lab 15 does not link it.
+add_library(cg_eyeray STATIC src/eye_ray.cpp)
+target_link_libraries(cg_eyeray PUBLIC cg)
+
 # The mesh layer (cg/mesh.h): an indexed triangle mesh, its picture (through cg_raytrace) and
 # OBJ output, for the modelling labs.
 add_library(cg_mesh STATIC src/mesh.cpp)
-target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace)
+target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace cg_eyeray)
 
 # Border-mode indexing (cg/border.h), a library of its own: the labs after 18 link it; lab 18,
 # whose students write it (Task 18.1), links it into its tests only (TEST_LIBS), as a reference.

@@ -1,6 +1,7 @@
 #include "cg/mesh.h"
 
 #include "cg/error.h"
+#include "cg/eye_ray.h"
 #include "cg/parallel.h"
 #include "cg/raytrace.h"
 #include "cg/scene.h"
@@ -110,25 +111,19 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
     const RayScene rays(scene);
 
     const int w = style.width, h = style.height;
-    const double aspect = double(w) / h;
-    const glm::dmat4 fromCamera = camera.cameraToWorld();
     const bool ortho = camera.projection == Camera::Projection::Orthographic;
     const double window = camera.viewWindowHeight();
+    const glm::dvec3 forward = glm::normalize(camera.target - camera.position);
     Image image(w, h, 3);
     parallelTiles(w, h, 16, [&](const Tile& tile) {
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
-                // The pixel centre on the view window at distance 1 (camera space, -z forward).
-                const double u = (2.0 * (x + 0.5) / w - 1.0) * 0.5 * window * aspect;
-                const double v = (1.0 - 2.0 * (y + 0.5) / h) * 0.5 * window;
-                glm::dvec3 origin, dir;
-                if (ortho) {
-                    origin = glm::dvec3(fromCamera * glm::dvec4(u, v, 0.0, 1.0));
-                    dir = glm::dvec3(fromCamera * glm::dvec4(0.0, 0.0, -1.0, 0.0));
-                } else {
-                    origin = camera.position;
-                    dir = glm::dvec3(fromCamera * glm::dvec4(u, v, -1.0, 0.0));
-                }
+                // Through the pixel centre; a perspective ray is scaled to unit depth, so that
+                // its t is the depth along the view direction (and zNear clips at the plane).
+                const EyeRay ray = eyeRayThrough(camera, w, h, x + 0.5, y + 0.5);
+                const glm::dvec3 origin = ray.origin;
+                const glm::dvec3 dir =
+                    ortho ? ray.direction : ray.direction / glm::dot(ray.direction, forward);
                 glm::vec3 colour = style.background;
                 const auto hit = rays.closestHit(origin, dir, camera.zNear);
                 if (hit) {

@@ -1,6 +1,8 @@
 // Lab 24-implicits (given): the pictures.
 #include "pictures.h"
 
+#include <cg/eye_ray.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -17,14 +19,8 @@ cg::Camera sceneCamera(const Scene& scene) {
 }
 
 Ray eyeRay(const cg::Camera& camera, int width, int height, int x, int y) {
-    const Vec3 forward = glm::normalize(camera.target - camera.position);
-    const Vec3 right = glm::normalize(glm::cross(forward, camera.up));
-    const Vec3 up = glm::cross(right, forward);
-    const double half = std::tan(camera.verticalFovDegrees * M_PI / 360);
-    const double aspect = double(width) / height;
-    const double u = (2 * (x + 0.5) / width - 1) * half * aspect;
-    const double v = (1 - 2 * (y + 0.5) / height) * half;
-    return {camera.position, glm::normalize(forward + u * right + v * up)};
+    const cg::EyeRay ray = cg::eyeRayThrough(camera, width, height, x + 0.5, y + 0.5);
+    return {ray.origin, ray.direction};
 }
 
 cg::Canvas contourPicture(const Scene& scene, int cells) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cg/error.h>
+#include <cg/eye_ray.h>
 #include <cg/progress.h>
 #include <cmath>
 #include <glm/common.hpp>
@@ -83,13 +84,8 @@ glm::dvec3 fromLocal(const glm::dvec3& n, const glm::dvec3& local) {
 }
 
 Ray eyeRay(const cg::Camera& camera, int width, int height, double x, double y) {
-    // Back through world-to-clip: the image point on the near plane (z = -1 in normalized
-    // device coordinates), in world space, seen from the eye.
-    const glm::dmat4 clipToWorld =
-        glm::inverse(camera.cameraToClip(double(width) / height) * camera.worldToCamera());
-    const glm::dvec4 p =
-        clipToWorld * glm::dvec4(2.0 * x / width - 1.0, 1.0 - 2.0 * y / height, -1.0, 1.0);
-    return {camera.position, glm::normalize(glm::dvec3(p) / p.w - camera.position)};
+    const cg::EyeRay ray = cg::eyeRayThrough(camera, width, height, x, y); // GLM's unProject
+    return {ray.origin, ray.direction};
 }
 
 namespace {

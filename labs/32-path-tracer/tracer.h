@@ -125,7 +125,8 @@ cg::ImageEstimate render(const Tracer& tracer, const RenderOptions& opts);
 // basis, revisited").
 glm::dvec3 fromLocal(const glm::dvec3& normal, const glm::dvec3& local);
 
-// The eye ray through image point (x, y) in pixels (y down), for a perspective camera.
+// The eye ray through image point (x, y) in pixels (y down), by the framework's
+// cg::eyeRayThrough (GLM's unProject).
 Ray eyeRay(const cg::Camera& camera, int width, int height, double x, double y);
 
 // The scene features this lab reads: no point lights (a path can never hit one), emissive
