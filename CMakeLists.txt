@@ -288,6 +288,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/24-implicits)
         GIVEN   grid.cpp scene.cpp pictures.cpp
         LIBS    cg_mesh cg_eyeray
         TEST_LIBS cg_openvdb
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST slice.png --width 32 --height 32 --resolution 12
         PICTURE traced.png
         BENCHMARK benchmark.cpp)
 endif()

@@ -1,13 +1,16 @@
 // Lab 24-implicits driver (given): reads a field file and draws its shape three ways with your
 // functions: the contour of the middle slice by marching squares, the mesh by marching cubes
 // (drawn by cg/mesh.h, and written as an OBJ for another viewer), and the surface found by
-// sphere tracing. With --study it measures marching cubes' area error against the grid's
+// sphere tracing. With --window the middle slice opens in the 2D test bed, where you drag the
+// blobs' centres and set the grid and the threshold, and see marching squares follow. With
+// --study it measures marching cubes' area error against the grid's
 // resolution and time, and sphere tracing's error against its steps.
 //
 // clang-format off
 //   tools/labs run 24-implicits                            out/24-implicits: contour.png, mesh.png, mesh.obj, traced.png
 //   tools/labs run 24-implicits -- --scene labs/24-implicits/data/torus.txt
 //   tools/labs run 24-implicits -- --resolution 12         a coarse grid: see the facets
+//   tools/labs run 24-implicits -- --window                the slice live: drag the blobs; also slice.png, edited.txt
 //   tools/labs run 24-implicits -- --study                 also study.csv, study.png, study_trace.csv, study_trace.png
 // clang-format on
 //
@@ -17,6 +20,7 @@
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/task_survey.h"
+#include "cg/testbed.h"
 #include "cg/timing.h"
 #include "implicits.h"
 #include "measure.h"
@@ -27,7 +31,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <glm/geometric.hpp>
+#include <imgui.h>
 #include <string>
 #include <vector>
 
@@ -35,6 +41,8 @@ namespace fs = std::filesystem;
 using namespace implicits;
 
 namespace {
+
+constexpr float kWindowPixelsPerMm = 5.0f;
 
 // Calls each task once on a trivial input, so a run lists every unwritten task.
 cg::TaskSurvey surveyTasks() {
@@ -170,6 +178,110 @@ void traceStudy(const fs::path& out, bool quiet) {
                 (out / "study_trace.png").c_str());
 }
 
+// ---------------------------------------------------------------- the window
+
+// The window's picture: the slice at `cells`, on paper as the scene's frame places it (its
+// scale depends on the bounds alone), and each blob's centre as a red dot.
+void drawWindow(cg::Canvas& c, const Scene& scene, int cells) {
+    const SliceFrame frame = sliceFrame(scene, cells);
+    drawSlice(c, scene, frame);
+    for (const Blob& b : scene.blobs)
+        c.dot(frame.paper(Vec2(b.centre)), 1.0f, {0.85f, 0.2f, 0.15f});
+}
+
+// The window's paper, fixed as it opens: the frame at the cells it opens with.
+cg::TestBedOptions windowPaper(const Scene& scene, int cells) {
+    const SliceFrame frame = sliceFrame(scene, cells);
+    cg::TestBedOptions bed;
+    bed.title = "24-implicits: drag a blob's centre, click to add a blob, right-click to delete";
+    bed.widthMm = frame.widthMm();
+    bed.heightMm = frame.heightMm();
+    bed.pixelsPerMm = kWindowPixelsPerMm;
+    return bed;
+}
+
+// The middle slice in the 2D test bed: each blob's centre is a point to drag (click to add a
+// blob, right-click to delete one), and sliders set the grid's cells and the threshold. Blobs
+// keep their radius, weight and height; a new one copies the last one's radius and weight, in
+// the slice's plane. Returns the edited scene.
+Scene sliceWindow(Scene scene, int& cells) {
+    const SliceFrame frame = sliceFrame(scene, cells);
+    const cg::TestBedOptions bed = windowPaper(scene, cells);
+    std::vector<glm::dvec2> points, last;
+    for (const Blob& b : scene.blobs)
+        points.push_back(glm::dvec2(frame.paper(Vec2(b.centre))));
+    last = points;
+    const Blob fresh{Vec3(0.0, 0.0, frame.z),
+                     0.25 * std::max(scene.hi.x - scene.lo.x, scene.hi.y - scene.lo.y), 1.0};
+    // Keeps scene.blobs in step with the points: one removed, one added at the end, or moved.
+    auto follow = [&](const std::vector<glm::dvec2>& now) {
+        if (now.size() + 1 == last.size()) {
+            std::size_t gone = 0;
+            while (gone < now.size() && now[gone] == last[gone])
+                ++gone;
+            scene.blobs.erase(scene.blobs.begin() + long(gone));
+        } else if (now.size() == last.size() + 1) {
+            Blob b = scene.blobs.empty() ? fresh : scene.blobs.back();
+            b.centre.z = frame.z;
+            scene.blobs.push_back(b);
+        }
+        for (std::size_t i = 0; i < now.size() && i < scene.blobs.size(); ++i) {
+            const Vec2 p = frame.world(now[i]);
+            scene.blobs[i].centre.x = p.x;
+            scene.blobs[i].centre.y = p.y;
+        }
+        last = now;
+    };
+    float threshold = float(scene.threshold);
+    cg::runTestBed(
+        bed, points,
+        [&](cg::Canvas& c, const std::vector<glm::dvec2>& now) {
+            follow(now);
+            drawWindow(c, scene, cells);
+        },
+        [&] {
+            bool changed = ImGui::SliderInt("cells", &cells, 2, 96);
+            if (ImGui::SliderFloat("threshold", &threshold, 0.05f, 1.5f)) {
+                scene.threshold = threshold;
+                changed = true;
+            }
+            ImGui::Text("%zu blobs; blue dots: lattice points inside", scene.blobs.size());
+            return changed;
+        });
+    return scene;
+}
+
+// The scene as a field file that readScene reads back.
+void saveScene(const Scene& scene, const fs::path& path) {
+    std::ofstream out(path);
+    if (!out) throw cg::InputError(path.string() + ": cannot be written");
+    out.precision(9);
+    out << "# edited in the 24-implicits window\n";
+    out << "bounds " << scene.lo.x << ' ' << scene.lo.y << ' ' << scene.lo.z << ' ' << scene.hi.x
+        << ' ' << scene.hi.y << ' ' << scene.hi.z << '\n';
+    out << "threshold " << scene.threshold << '\n';
+    for (const Blob& b : scene.blobs)
+        out << "blob " << b.centre.x << ' ' << b.centre.y << ' ' << b.centre.z << ' ' << b.radius
+            << ' ' << b.weight << '\n';
+    for (const Primitive& p : scene.primitives) {
+        const Vec3& c = p.centre;
+        switch (p.kind) {
+        case Primitive::Kind::Sphere:
+            out << "sphere " << c.x << ' ' << c.y << ' ' << c.z << ' ' << p.size.x << '\n';
+            break;
+        case Primitive::Kind::Torus:
+            out << "torus " << c.x << ' ' << c.y << ' ' << c.z << ' ' << p.size.x << ' ' << p.size.y
+                << '\n';
+            break;
+        case Primitive::Kind::Ellipsoid:
+            out << "ellipsoid " << c.x << ' ' << c.y << ' ' << c.z << ' ' << p.size.x << ' '
+                << p.size.y << ' ' << p.size.z << '\n';
+            break;
+        }
+    }
+    out << "smooth " << scene.smooth << '\n';
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -181,7 +293,8 @@ int main(int argc, char** argv) {
     flags.height = 256;
     flags.scene = std::string(CG_LAB_DATA_DIR) + "/blobs.txt";
     cg::addCommonFlags(app, flags,
-                       cg::kOut | cg::kScene | cg::kWidth | cg::kHeight | cg::kStudy | cg::kQuiet);
+                       cg::kOut | cg::kScene | cg::kWidth | cg::kHeight | cg::kWindow | cg::kStudy |
+                           cg::kQuiet);
     int resolution = 24;
     app.add_option("--resolution", resolution,
                    "Grid cells along the longest side of the bounds (2 to 256)")
@@ -198,8 +311,24 @@ int main(int argc, char** argv) {
 
         cg::Canvas contour(1, 1);
         if (tasks.attempt("contour.png", [&] { contour = contourPicture(scene, resolution); })) {
+            if (flags.window) { // first: with no display, it stops before anything is written
+                // The window's last picture and scene, to look at again or to rerun with.
+                const cg::TestBedOptions paper = windowPaper(scene, resolution);
+                const Scene edited = sliceWindow(scene, resolution);
+                const cg::Canvas slice = cg::testBedPicture(
+                    paper, {}, [&](cg::Canvas& c, const std::vector<glm::dvec2>&) {
+                        drawWindow(c, edited, resolution);
+                    });
+                slice.savePng((out / "slice.png").string(), kWindowPixelsPerMm);
+                wrote("slice.png");
+                saveScene(edited, out / "edited.txt");
+                std::printf("wrote %s (rerun with --scene %s)\n", (out / "edited.txt").c_str(),
+                            (out / "edited.txt").c_str());
+            }
             contour.savePng((out / "contour.png").string(), kContourPixelsPerMm);
             wrote("contour.png");
+        } else if (flags.window) {
+            tasks.skip("the slice's window", {"24.1", "24.3"});
         }
         cg::TriMesh mesh;
         if (tasks.attempt("mesh.png", [&] { mesh = marchingCubes(scene.grid(resolution)); })) {

@@ -23,20 +23,23 @@ Ray eyeRay(const cg::Camera& camera, int width, int height, int x, int y) {
     return {ray.origin, ray.direction};
 }
 
-cg::Canvas contourPicture(const Scene& scene, int cells) {
-    const Vec2 lo(scene.lo.x, scene.lo.y), size(scene.hi.x - scene.lo.x, scene.hi.y - scene.lo.y);
-    const double spacing = std::max(size.x, size.y) / cells;
-    const int nx = std::max(1, int(std::ceil(size.x / spacing - 1e-9)));
-    const int ny = std::max(1, int(std::ceil(size.y / spacing - 1e-9)));
-    const double z = (scene.lo.z + scene.hi.z) / 2;
-    const Grid2 grid = sampleGrid([&](Vec2 p) { return scene(Vec3(p, z)); }, lo, spacing, nx, ny);
-    const float margin = 5, mmPerUnit = float(90.0 / (std::max(nx, ny) * spacing));
-    cg::Canvas c(float(2 * margin + nx * spacing * mmPerUnit),
-                 float(2 * margin + ny * spacing * mmPerUnit));
-    auto paper = [&](Vec2 p) {
-        return glm::vec2(margin + float(p.x - lo.x) * mmPerUnit,
-                         margin + float(p.y - lo.y) * mmPerUnit);
-    };
+SliceFrame sliceFrame(const Scene& scene, int cells) {
+    SliceFrame frame;
+    const Vec2 size(scene.hi.x - scene.lo.x, scene.hi.y - scene.lo.y);
+    frame.lo = Vec2(scene.lo.x, scene.lo.y);
+    frame.spacing = std::max(size.x, size.y) / cells;
+    frame.nx = std::max(1, int(std::ceil(size.x / frame.spacing - 1e-9)));
+    frame.ny = std::max(1, int(std::ceil(size.y / frame.spacing - 1e-9)));
+    frame.z = (scene.lo.z + scene.hi.z) / 2;
+    frame.mmPerUnit = float(90.0 / (std::max(frame.nx, frame.ny) * frame.spacing));
+    return frame;
+}
+
+void drawSlice(cg::Canvas& c, const Scene& scene, const SliceFrame& frame) {
+    const int nx = frame.nx, ny = frame.ny;
+    const Grid2 grid = sampleGrid([&](Vec2 p) { return scene(Vec3(p, frame.z)); }, frame.lo,
+                                  frame.spacing, nx, ny);
+    auto paper = [&](Vec2 p) { return frame.paper(p); };
     const glm::vec3 grey(0.8f), blue(0.25f, 0.35f, 0.8f);
     for (int i = 0; i <= nx; ++i)
         c.segment(paper(grid.point(i, 0)), paper(grid.point(i, ny)), grey, 0.15f);
@@ -47,6 +50,12 @@ cg::Canvas contourPicture(const Scene& scene, int cells) {
             if (inside(grid.at(i, j))) c.dot(paper(grid.point(i, j)), 0.6f, blue);
     for (const Segment2& s : marchingSquares(grid))
         c.segment(paper(s.a), paper(s.b), glm::vec3(0.0f), 0.5f);
+}
+
+cg::Canvas contourPicture(const Scene& scene, int cells) {
+    const SliceFrame frame = sliceFrame(scene, cells);
+    cg::Canvas c(frame.widthMm(), frame.heightMm());
+    drawSlice(c, scene, frame);
     return c;
 }
 
