@@ -18,9 +18,11 @@ add_executable(cg-compare tools/compare.cpp)
 target_link_libraries(cg-compare PRIVATE cg)
 
 # The windows, a library of their own, so only the labs with --window link GLFW, Dear ImGui and
-# libepoxy (and need a display to test): the viewer (cg/viewer.h) and the 2D test bed
-# (cg/testbed.h), which share the window set-up of src/gl_window.h.
-add_library(cg_viewer STATIC src/gl_window.cpp src/viewer.cpp src/testbed.cpp src/gl_live.cpp)
+# libepoxy (and need a display to test): the viewer (cg/viewer.h), the 2D test bed
+# (cg/testbed.h) and the explorer (cg/explorer.h), which share the window set-up of
+# src/gl_window.h.
+add_library(cg_viewer STATIC src/gl_window.cpp src/viewer.cpp src/testbed.cpp src/gl_live.cpp
+                      src/explorer.cpp)
 # Dear ImGui is public: a test bed's controls are the lab's own ImGui widgets (cg/testbed.h).
 target_link_libraries(cg_viewer PUBLIC cg cg_gl PkgConfig::IMGUI
                       PRIVATE glfw PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})

@@ -7,24 +7,26 @@
 //   tools/labs run 20-texturing                    out/20-texturing/*.png: four pictures
 //   tools/labs run 20-texturing -- --filter bilinear --footprint 2 --width 512
 //   tools/labs run 20-texturing -- --texture my.png       board.png with your own texture
-//   tools/labs run 20-texturing -- --window        board.png in a window
+//   tools/labs run 20-texturing -- --window        board.png live: pick the filter, scale the footprint
 //   tools/labs run 20-texturing -- --study         also study.csv, study.png
 // clang-format on
 //
 // Texture files: a PNG, JPEG or EXR of 1 to 4096 texels a side; its luminance is the texture.
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/parallel.h"
 #include "cg/task_survey.h"
-#include "cg/viewer.h"
 #include "pictures.h"
 #include "study.h"
 #include "texture.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <imgui.h>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,7 @@ using namespace texturing;
 namespace {
 
 constexpr int kMaxTexels = 4096;
+constexpr int kWindowWidth = 640; // the window's board.png, at least
 
 // Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
 // makes what the written tasks allow and names the rest.
@@ -97,7 +100,8 @@ int main(int argc, char** argv) {
     app.add_option("--footprint", footprint, "board.png's footprint scale (1 is right)")
         ->check(CLI::Range(0.125, 16.0))
         ->capture_default_str();
-    app.add_option("--width", width, "board.png's width, pixels (its height is half)")
+    app.add_option("--width", width,
+                   "board.png's width, pixels (its height is half; with --window at least 640)")
         ->check(CLI::Range(16, 2048))
         ->capture_default_str();
 
@@ -125,16 +129,42 @@ int main(int argc, char** argv) {
         };
         for (Picture& p : pictures) // everything is made before anything is written
             tasks.attempt(p.name, [&] { p.grid = p.make(); });
-        const std::optional<cg::Grid>& board = pictures[3].grid;
+        std::optional<cg::Grid>& board = pictures[3].grid;
         if (flags.window && board) {
-            const cg::Image shown = cg::toImage(*board);
-            cg::showWhileRendering(
-                std::string("20-texturing: the plane by ") + filterName(chosen) +
-                    " lookups, footprint x" + std::to_string(footprint),
-                shown.width, shown.height, [&](cg::ViewerSink& sink) {
-                    sink.setTileCount(1);
-                    sink.tileDone(shown, cg::Tile{0, 0, shown.width, shown.height});
+            // The board live: the filters whose tasks are written, and the footprint's scale.
+            const Pyramid pyramid = mipPyramid(boardTexture);
+            std::vector<Filter> written;
+            for (Filter f : {Filter::Nearest, Filter::Bilinear, Filter::Trilinear})
+                try {
+                    (void)planePicture(pyramid, f, 8, 4, 1.0);
+                    written.push_back(f);
+                } catch (const cg::NotImplemented&) {
+                }
+            int shown = int(chosen);
+            float scale = float(footprint);
+            const int wide = std::max(width, kWindowWidth); // room for the controls beside it
+            if (wide != width && !flags.quiet)
+                std::printf("--window: board.png at %d pixels wide, for the controls\n", wide);
+            cg::runExplorer(
+                "20-texturing: board.png, live",
+                [&] {
+                    board = planePicture(pyramid, Filter(shown), wide, wide / 2, scale);
+                    return cg::toImage(*board);
+                },
+                [&] {
+                    bool changed = false;
+                    for (std::size_t k = 0; k < written.size(); ++k) {
+                        if (k > 0) ImGui::SameLine();
+                        changed |=
+                            ImGui::RadioButton(filterName(written[k]), &shown, int(written[k]));
+                    }
+                    ImGui::SetNextItemWidth(160);
+                    changed |= ImGui::SliderFloat("footprint (1: as derived)", &scale, 0.125f,
+                                                  16.0f, "x%.3g", ImGuiSliderFlags_Logarithmic);
+                    return changed;
                 });
+            std::printf("the window closed on %s lookups, footprint x%.3g: board.png shows them\n",
+                        filterName(Filter(shown)), double(scale));
         } else if (flags.window) {
             tasks.skip("the window", {"20.1", "20.2", "20.3", "20.4"});
         }

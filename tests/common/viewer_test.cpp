@@ -1,6 +1,7 @@
-// The viewer window (cg/viewer.h). Two CTest tests run this program (tests/common/CMakeLists.txt):
+// The viewer window (cg/viewer.h) and the explorer (cg/explorer.h). Two CTest tests run this program (tests/common/CMakeLists.txt):
 // ViewerNoDisplay.* with DISPLAY unset, ViewerWindow.* under xvfb-run -a.
 #include "cg/error.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/parallel.h"
 #include "cg/testing.h"
@@ -181,4 +182,74 @@ TEST(ViewerWindow, TileOfAnImageOfAnotherSizeIsRethrown) {
     EXPECT_THROW(cg::showWhileRendering("wrong size", 64, 48, [&](cg::ViewerSink& sink) {
         sink.tileDone(small, cg::Tile{0, 0, 16, 16});
     }), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- the explorer (cg/explorer.h)
+
+TEST(ViewerNoDisplay, ExplorerThrowsInputError) {
+    ScopedEnv display("DISPLAY", nullptr), wayland("WAYLAND_DISPLAY", nullptr);
+    try {
+        cg::runExplorer("no display", [] { return gradient(16, 16); }, [] { return false; });
+        FAIL() << "runExplorer returned without a display";
+    } catch (const cg::InputError& e) {
+        EXPECT_EQ(std::string(e.what()), kNoDisplayMessage);
+    }
+}
+
+// Overlay hidden: the last frame is exactly the picture, sRGB-encoded.
+TEST(ViewerWindow, ExplorerShowsThePicture) {
+    ASSERT_TRUE(haveDisplay()) << kNeedDisplay;
+    const std::string shot = cg::testing::artifactDir() + "/explorer_gradient.png";
+    fs::remove(shot);
+    ScopedEnv close("CG_VIEWER_CLOSE_AFTER_FRAMES", "3"), save("CG_VIEWER_SCREENSHOT", shot.c_str()),
+        hide("CG_VIEWER_HIDE_OVERLAY", "1");
+    int made = 0;
+    cg::runExplorer("gradient", [&] { return ++made, gradient(64, 48); }, [] { return true; });
+    EXPECT_EQ(made, 1) << "with the overlay hidden there are no controls, so no change";
+    ASSERT_TRUE(fs::exists(shot)) << "no screenshot at " << shot;
+    const cg::Image seen = cg::encodeSrgb(cg::loadImage(shot));
+    ASSERT_EQ(seen.width, 64);
+    ASSERT_EQ(seen.height, 48);
+    const cg::Image expected = cg::encodeSrgb(gradient(64, 48));
+    for (int y = 0; y < 48; y += 7)
+        for (int x = 0; x < 64; x += 9)
+            EXPECT_NEAR(seen.rgb(x, y).r, expected.rgb(x, y).r, 2.0f / 255) << x << ", " << y;
+}
+
+// A control that reports a change makes the picture again, and the window shows the new one;
+// a picture of another size, or a throwing one, closes the window and reaches the caller.
+TEST(ViewerWindow, ExplorerMakesThePictureAgainOnAChange) {
+    ASSERT_TRUE(haveDisplay()) << kNeedDisplay;
+    const std::string shot = cg::testing::artifactDir() + "/explorer_changed.png";
+    fs::remove(shot);
+    ScopedEnv close("CG_VIEWER_CLOSE_AFTER_FRAMES", "4"), save("CG_VIEWER_SCREENSHOT", shot.c_str()),
+        hide("CG_VIEWER_HIDE_OVERLAY", nullptr);
+    float level = 0.2f;
+    int made = 0, calls = 0;
+    auto flat = [&] {
+        ++made;
+        cg::Image image(400, 300, 3); // larger than the overlay, which covers the top left
+        for (int y = 0; y < 300; ++y)
+            for (int x = 0; x < 400; ++x) image.setRgb(x, y, glm::vec3(level));
+        return image;
+    };
+    cg::runExplorer("flat", flat, [&] {
+        if (++calls == 1) level = 0.6f; // as a slider would
+        return calls == 1;
+    });
+    EXPECT_EQ(made, 2) << "one picture at the start, one after the change";
+    ASSERT_TRUE(fs::exists(shot));
+    const cg::Image seen = cg::loadImage(shot);
+    EXPECT_NEAR(seen.rgb(390, 290).r, 0.6f, 0.01f) << "the bottom-right corner shows the new level";
+
+    ScopedEnv longer("CG_VIEWER_CLOSE_AFTER_FRAMES", "20"), none("CG_VIEWER_SCREENSHOT", nullptr);
+    int size = 8;
+    EXPECT_THROW(cg::runExplorer(
+                     "resized", [&] { return gradient(size, size); },
+                     [&] { return ++size > 9; }),
+                 std::invalid_argument);
+    EXPECT_THROW(cg::runExplorer(
+                     "throws", [] { return gradient(8, 8); },
+                     [] () -> bool { throw std::runtime_error("the lab's control failed"); }),
+                 std::runtime_error);
 }
