@@ -1,5 +1,6 @@
-// The viewer window (cg/viewer.h) and the explorer (cg/explorer.h). Two CTest tests run this program (tests/common/CMakeLists.txt):
-// ViewerNoDisplay.* with DISPLAY unset, ViewerWindow.* under xvfb-run -a.
+// The viewer window (cg/viewer.h) and the explorer (cg/explorer.h). Two CTest tests run this
+// program (tests/common/CMakeLists.txt): ViewerNoDisplay.* with DISPLAY unset, ViewerWindow.*
+// under xvfb-run -a.
 #include "cg/error.h"
 #include "cg/explorer.h"
 #include "cg/image.h"
