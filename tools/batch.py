@@ -18,10 +18,24 @@ from pathlib import Path
 import grade as grader
 
 # A submission's code counts as shared with another's from this many tokens in a row (after
-# names, numbers' spelling, comments and layout are set aside, as the release's leak check does),
-# when the starter does not have them. Independent solutions of these labs share at most about
-# 40 (the solution against its mutants and the labs' other files; see the note of issue #25).
+# names, numbers' spelling, comments and layout are set aside, as the release's leak check does,
+# and braces and `const`, which a copier adds or drops for free), when the starter does not have
+# them. Measured on two labs (10, 12) with two solutions each written from the handout alone,
+# without the official one: the two students shared no run of 64 (their longest: 35 and 39
+# tokens), but a student who follows the handout's recipes closely shares up to 39% of the
+# smaller file's runs with the official solution (lab 12: forced one-line bodies chain through
+# the starter's signatures), while copies of it, commented, renamed, reflowed, braced and with
+# `const` dropped, share 100%. So a pair is "much alike" from SIMILAR_FRACTION of the smaller
+# one's runs; pairs below it that share some runs are listed apart, as what a handout dictates.
 SIMILAR_RUN = 64
+SIMILAR_DROP = frozenset({"{", "}", "const"})
+SIMILAR_FRACTION = 0.5
+
+
+def similarity_tokens(text, code_tokens):
+    """The token sequence the similarity list compares: code_tokens' spellings without
+    SIMILAR_DROP."""
+    return [t[0] for t in code_tokens(text) if t[0] not in SIMILAR_DROP]
 
 
 def fingerprint(lab, files, root):
@@ -134,7 +148,7 @@ def code_windows(lab, sub, starter, n, code_tokens, windows):
             text = Path(path).read_text(encoding="utf-8", errors="replace")
         except OSError:
             continue
-        seen |= set(windows([t[0] for t in code_tokens(text)], n))
+        seen |= set(windows(similarity_tokens(text, code_tokens), n))
     return seen - starter
 
 
@@ -145,7 +159,8 @@ def similar_pairs(lab, subs, root, code_tokens, windows, n=SIMILAR_RUN):
     for name in lab["student"]:
         p = root / "labs" / lab["id"] / name
         if p.is_file():
-            starter |= set(windows([t[0] for t in code_tokens(p.read_text(encoding="utf-8"))], n))
+            starter |= set(windows(similarity_tokens(p.read_text(encoding="utf-8"), code_tokens),
+                                   n))
     sets = {s.name: code_windows(lab, s, starter, n, code_tokens, windows) for s in subs}
     names = sorted(sets)
     pairs = []
@@ -156,6 +171,13 @@ def similar_pairs(lab, subs, root, code_tokens, windows, n=SIMILAR_RUN):
                 smaller = min(len(sets[a]), len(sets[b])) or 1
                 pairs.append((a, b, shared, shared / smaller))
     return sorted(pairs, key=lambda p: (-p[3], -p[2], p[0], p[1]))
+
+
+def split_pairs(pairs):
+    """(much alike, sharing some runs): similar_pairs' pairs at or above SIMILAR_FRACTION of the
+    smaller one's runs, and the rest."""
+    return ([p for p in pairs if p[3] >= SIMILAR_FRACTION],
+            [p for p in pairs if p[3] < SIMILAR_FRACTION])
 
 
 def gradebook(lab, results, out, rubric):
@@ -180,8 +202,13 @@ def index_page(lab, results, pairs, out, elapsed, jobs, counts):
         rows.append(f"<tr><td><a href='{e(name)}/report.html'>{e(name)}</a></td>"
                     f"<td class='n'>{report['score']:g} / {report['max_score']:g}</td>"
                     f"<td>{e(status_of(report))}</td></tr>")
-    sim = "".join(f"<tr><td>{e(a)}</td><td>{e(b)}</td><td class='n'>{n}</td>"
-                  f"<td class='n'>{100 * frac:.0f}%</td></tr>" for a, b, n, frac in pairs)
+    def table(rows):
+        return ("<table><tr><th>one</th><th>the other</th><th>shared runs</th>"
+                "<th>of the smaller</th></tr>"
+                + "".join(f"<tr><td>{e(a)}</td><td>{e(b)}</td><td class='n'>{n}</td>"
+                          f"<td class='n'>{100 * frac:.0f}%</td></tr>" for a, b, n, frac in rows)
+                + "</table>") if rows else "<p>None.</p>"
+    alike, some = split_pairs(pairs)
     page = (
         "<!doctype html><meta charset='utf-8'>"
         f"<title>{e(lab['id'])}: {len(results)} submissions</title>"
@@ -197,11 +224,15 @@ def index_page(lab, results, pairs, out, elapsed, jobs, counts):
         + "".join(rows) + "</table>"
         "<h2>Submissions whose code is much alike</h2>"
         f"<p>Pairs that share runs of {SIMILAR_RUN} or more tokens in a row that the starter "
-        "does not have, once names, comments and layout are set aside. A courtesy, not a "
-        "verdict: look at the two before you conclude anything (two students who follow the "
-        "handout closely write similar code).</p>"
-        + ("<table><tr><th>one</th><th>the other</th><th>shared runs</th>"
-           "<th>of the smaller</th></tr>" + sim + "</table>" if pairs else "<p>None.</p>"))
+        "does not have, once names, comments, layout, braces and <code>const</code> are set "
+        f"aside, for {100 * SIMILAR_FRACTION:.0f}% or more of the smaller one's runs. A "
+        "courtesy, not a verdict: look at the two before you conclude anything.</p>"
+        + table(alike)
+        + "<h2>Pairs that share some runs</h2>"
+        f"<p>Below {100 * SIMILAR_FRACTION:.0f}%: most often code the handout and the header "
+        "leave no choice about (honest solutions written from the handout have shared up to "
+        "39% with the official one); a copy of one task only also lands here.</p>"
+        + table(some))
     (out / "index.html").write_text(page, encoding="utf-8")
     return out / "index.html"
 

@@ -304,8 +304,12 @@ def cmd_grade_batch(args, lab):
     n = len(results)
     say(f"{n} submissions in {elapsed:.0f} s ({elapsed / max(n, 1):.1f} s each, {jobs} at a "
         f"time); {counts['graded']} graded, {counts['unchanged']} unchanged since the last run")
-    for a, b, shared, frac in pairs[:10]:
+    alike, some = batch.split_pairs(pairs)
+    for a, b, shared, frac in alike[:10]:
         say(f"  much alike: {a} and {b} ({shared} shared runs, {100 * frac:.0f}% of the smaller)")
+    if some:
+        say(f"  {len(some)} more pair(s) share some runs, below {100 * batch.SIMILAR_FRACTION:.0f}%"
+            " (often what the handout dictates): see the index page")
     say(f"wrote {book}")
     say(f"wrote {page}")
     sys.exit(0)
@@ -1729,9 +1733,8 @@ def meta_rubric(args):
 
 
 def batch_submissions(lab, dest, full):
-    """Folders of submissions for the batch check: the solution, the starter, two copies of the
-    solution with small edits (comments added and the layout changed, which the similarity list
-    must see through), a hostile one; with `full` also every mutant and every hostile change of
+    """Folders of submissions for the batch check: the solution, the starter, three copies of
+    the solution with small edits (comments added; the layout changed; `const` dropped), which the similarity list must call much alike, a hostile one; with `full` also every mutant and every hostile change of
     the lab. Returns {folder name: what its report must show}: "full", "zero", "less"
     (below full), or ("hostile", header)."""
     dest = Path(dest)
@@ -1754,6 +1757,11 @@ def batch_submissions(lab, dest, full):
     make("copy-reflowed", {f: "\n".join(re.sub(r"^( +)", lambda m: "\t" * (len(m.group(1)) // 4),
                                                l) for l in s.splitlines()) + "\n\n"
                            for f, s in sol.items()}, "full")
+    # `const` dropped from local values (never a reference: a temporary would not bind), as a
+    # copier disguises a file for free.
+    make("copy-unconst", {f: "\n".join(re.sub(r"^(\s{4,})const ([^&=;()]*\s\w+\s*=)", r"\1\2",
+                                              l) for l in s.splitlines()) + "\n"
+                          for f, s in sol.items()}, "full")
 
     def patched(patch):
         with tempfile.TemporaryDirectory() as tmp:
@@ -1828,11 +1836,11 @@ def meta_batch(args):
                     problems.append(f"{name}: Task {t['id']} got {t['score']:g} of {t['max']:g}")
     pairs = batch.similar_pairs(lab, batch.submissions_in(work / "submissions"), ROOT,
                                 code_tokens, windows)
-    alike = {frozenset((a, b)) for a, b, _, _ in pairs}
-    for copy in ("copy-commented", "copy-reflowed"):
+    alike = {frozenset((a, b)) for a, b, _, _ in batch.split_pairs(pairs)[0]}
+    for copy in ("copy-commented", "copy-reflowed", "copy-unconst"):
         if frozenset((copy, "solution")) not in alike:
-            problems.append(f"the similarity list does not pair {copy} with the solution")
-    if any("starter" in pair for pair in alike):
+            problems.append(f"the similarity list does not call {copy} much alike the solution")
+    if any("starter" in (a, b) for a, b, _, _ in pairs):
         problems.append("the similarity list pairs the starter with a submission")
     if not (out / "index.html").is_file():
         problems.append("no index.html")
