@@ -43,6 +43,11 @@ target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace)
 add_library(cg_border STATIC src/border.cpp)
 target_link_libraries(cg_border PUBLIC cg)
 
+# Spectra and the CIE's tables (cg/spectrum.h): the colour-matching functions of 1931, the
+# illuminants D65 and A, a sampled spectrum and its integral, for labs 28, 01, 05 and 26.
+add_library(cg_spectrum STATIC src/spectrum.cpp src/cie_tables.cpp)
+target_include_directories(cg_spectrum PUBLIC include)
+
 # OpenGL for the shader labs (cg/gl.h): a headless context through EGL (Mesa's surfaceless
 # platform: no display, no GPU), render targets, shader programs, meshes; GL and EGL functions
 # from libepoxy.

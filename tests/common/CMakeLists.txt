@@ -1,9 +1,9 @@
 # Unit tests of the framework, one file per module of common/; one CTest test runs them all.
 add_executable(cg_common_tests
     camera_test.cpp canvas_test.cpp cli_test.cpp compare_test.cpp image_test.cpp mesh_test.cpp parallel_test.cpp plot_test.cpp
-    point_editor_test.cpp progress_test.cpp raytrace_test.cpp rng_test.cpp scene_test.cpp signal_test.cpp stats_test.cpp
+    point_editor_test.cpp progress_test.cpp raytrace_test.cpp rng_test.cpp scene_test.cpp signal_test.cpp spectrum_test.cpp stats_test.cpp
     timing_test.cpp todo_test.cpp)
-target_link_libraries(cg_common_tests PRIVATE cg cg_raytrace cg_mesh cg_border cg_test GTest::gtest)
+target_link_libraries(cg_common_tests PRIVATE cg cg_raytrace cg_mesh cg_border cg_spectrum cg_test GTest::gtest)
 add_test(NAME common COMMAND cg_common_tests)
 set_tests_properties(common PROPERTIES LABELS "common" TIMEOUT 120
                      ENVIRONMENT "CG_TEST_OUT=${CMAKE_BINARY_DIR}/test-output/common")
