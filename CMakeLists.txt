@@ -292,6 +292,21 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/24-implicits)
         BENCHMARK benchmark.cpp)
 endif()
 
+# Lab 28's tests hold the student's colour conversions against LittleCMS 2 (its sRGB profile, its
+# Lab and XYZ arithmetic and its tone curves): TEST_LIBS, so that a student file calling
+# LittleCMS does not link. The CIE's tables come from the framework (cg_spectrum).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/28-color)
+    pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
+    cg_add_lab(28-color
+        TITLE   "Color: spectra to CIE XYZ, chromaticity, sRGB and its gamut, L*a*b*, HSV and HLS, interpolation"
+        HEADER  color.h
+        STUDENT color.cpp
+        GIVEN   spectrum_file.cpp
+        LIBS    cg_spectrum
+        TEST_LIBS PkgConfig::LCMS2
+        PICTURE chromaticity.png)
+endif()
+
 cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h
