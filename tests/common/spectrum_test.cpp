@@ -18,9 +18,9 @@ struct XYZ {
 // k Σ S x̄ Δλ and so on, with Y = 100 for the illuminant itself (CIE 15's normalization).
 XYZ whitePoint(const cg::Spectrum& illuminant, const cg::WavelengthGrid& grid) {
     const cg::ColourMatchingFunctions cmf = cg::cie1931(grid);
-    const cg::Spectrum s = illuminant.resampled(grid);
-    const double k = 100 / cg::integrate(s, cmf.yBar);
-    return {k * cg::integrate(s, cmf.xBar), 100, k * cg::integrate(s, cmf.zBar)};
+    const cg::Spectrum light = illuminant.resampled(grid);
+    const double k = 100 / cg::integrate(light, cmf.yBar);
+    return {k * cg::integrate(light, cmf.xBar), 100, k * cg::integrate(light, cmf.zBar)};
 }
 
 double chromaticityX(const XYZ& c) { return c.X / (c.X + c.Y + c.Z); }
