@@ -117,7 +117,8 @@ RGB hlsToRgb(const HLS& hls); // any h (taken mod 360); l, s clamped to [0, 1]
 //   EncodedSrgb: the mix of the encoded values (Task 28.4), decoded;
 //   Lab:         the mix in L*a*b* relative to kD65WhiteXYZ (Tasks 28.3, 28.6);
 //   Hsv:         the mix in HSV of the encoded values (Task 28.7), hue the short way round the
-//                circle (from 350 to 10 through 0), a grey's hue taken from the other colour.
+//                circle (from 350 to 10 through 0; a difference of exactly 180 goes up), a
+//                grey's hue (s = 0) taken from the other colour.
 // t = 0 gives a and t = 1 gives b (to rounding). Throws cg::InputError when t is not finite.
 enum class Space { LinearRgb, EncodedSrgb, Lab, Hsv };
 RGB interpolate(const RGB& a, const RGB& b, double t, Space space);

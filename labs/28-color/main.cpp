@@ -72,11 +72,12 @@ cg::TaskSurvey surveyColorTasks() {
 const cg::WavelengthGrid kPrintGrid = cg::wavelengthGrid(360, 830, 1); // the observer's own
 
 void printColour(const char* illuminantName, const cg::Spectrum& reflectance,
-                 const cg::Spectrum& illuminant, bool quiet) {
+                 const cg::Spectrum& illuminant, const std::string& heading, bool quiet) {
     const cg::ColourMatchingFunctions cmf = cg::cie1931(kPrintGrid);
     const XYZ c = objectXYZ(reflectance, illuminant, cmf);
     const Chromaticity xy = chromaticity(c);
     if (quiet) return;
+    if (!heading.empty()) std::printf("%s:\n", heading.c_str());
     std::printf("under %-3s  XYZ (%.4f, %.4f, %.4f)  x %.4f y %.4f\n", illuminantName, c.x, c.y,
                 c.z, xy.x, xy.y);
 }
@@ -246,12 +247,11 @@ int main(int argc, char** argv) {
                 if (!flags.quiet) std::printf("wrote %s\n", (out / s.picture).c_str());
             });
 
-        if (!flags.quiet) std::printf("%s:\n", spectrumFile.c_str());
         tasks.attempt("the colour under D65", [&] {
-            printColour("D65", reflectance, cg::cieD65(), flags.quiet);
+            printColour("D65", reflectance, cg::cieD65(), spectrumFile, flags.quiet);
         });
         tasks.attempt("the colour under A", [&] {
-            printColour("A", reflectance, cg::cieA(kPrintGrid), flags.quiet);
+            printColour("A", reflectance, cg::cieA(kPrintGrid), "", flags.quiet);
         });
         tasks.attempt("the colour on the screen",
                       [&] { printScreenColour(reflectance, flags.quiet); });
