@@ -95,8 +95,8 @@ RGB clipToGamut(const RGB& linear);
 RGB desaturateToGamut(const RGB& linear);
 
 // Task 28.6 (§28.9): CIE 1976 L*a*b* of c relative to the white `white` (both XYZ):
-//     L* = 116 f(Y / Yw) - 16,  a* = 500 (f(X / Xw) - f(Y / Yw)),  b* = 200 (f(Y / Yw) - f(Z / Zw)),
-//     f(t) = t^(1/3) for t > (6/29)^3, t / (3 (6/29)^2) + 4/29 below (the linear segment).
+//     L* = 116 f(Y / Yw) - 16,  a* = 500 (f(X / Xw) - f(Y / Yw)),  b* = 200 (f(Y / Yw) - f(Z /
+//     Zw)), f(t) = t^(1/3) for t > (6/29)^3, t / (3 (6/29)^2) + 4/29 below (the linear segment).
 // Throws cg::InputError unless every component of the white is > 0.
 Lab xyzToLab(const XYZ& c, const XYZ& white);
 // Task 28.6: the inverse, with f's inverse: t^3 above 6/29, 3 (6/29)^2 (t - 4/29) below.

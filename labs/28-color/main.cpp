@@ -110,7 +110,8 @@ std::vector<std::pair<std::string, cg::Spectrum>> studySpectra(const cg::Spectru
         out.emplace_back(name, cg::Spectrum(g, v));
     };
     for (double edge = 420; edge <= 660; edge += 40)
-        make("smooth", [edge](double nm) { return 0.05 + 0.8 / (1 + std::exp(-(nm - edge) / 15)); });
+        make("smooth",
+             [edge](double nm) { return 0.05 + 0.8 / (1 + std::exp(-(nm - edge) / 15)); });
     for (double centre = 420; centre <= 660; centre += 40)
         make("smooth", [centre](double nm) {
             return 0.05 + 0.7 * std::exp(-0.5 * std::pow((nm - centre) / 40, 2));
@@ -131,8 +132,7 @@ void runStudy(const fs::path& out, const cg::Spectrum& file, bool quiet) {
         cg::Spectrum at1nm;
     };
     const cg::WavelengthGrid fine = cg::wavelengthGrid(360, 830, 1);
-    const Illuminant illuminants[] = {{"D65", cg::cieD65().resampled(fine)},
-                                      {"A", cg::cieA(fine)}};
+    const Illuminant illuminants[] = {{"D65", cg::cieD65().resampled(fine)}, {"A", cg::cieA(fine)}};
     // The reference: every spectrum at the observer's own 1 nm over its whole range.
     const cg::ColourMatchingFunctions cmfFine = cg::cie1931(fine);
     auto labOf = [](const cg::Spectrum& r, const cg::Spectrum& s,
@@ -166,9 +166,8 @@ void runStudy(const fs::path& out, const cg::Spectrum& file, bool quiet) {
             lights.push_back(il.at1nm.resampled(g));
         for (int k = 0; k < 2; ++k)
             for (std::size_t i = 0; i < spectra.size(); ++i) {
-                const double e =
-                    deltaE76(labOf(sampled[i], lights[std::size_t(k)], cmf),
-                             reference[std::size_t(k)][i]);
+                const double e = deltaE76(labOf(sampled[i], lights[std::size_t(k)], cmf),
+                                          reference[std::size_t(k)][i]);
                 (spectra[i].first == "narrow" ? worstNarrow : worstSmooth) =
                     std::max(spectra[i].first == "narrow" ? worstNarrow : worstSmooth, e);
                 sum += e;
@@ -234,8 +233,8 @@ int main(int argc, char** argv) {
         tasks.attempt("chromaticity.png", [&] {
             std::vector<Chromaticity> marks;
             if (tasks.written({"28.1"}))
-                marks.push_back(chromaticity(
-                    objectXYZ(reflectance, cg::cieD65(), cg::cie1931(kPrintGrid))));
+                marks.push_back(
+                    chromaticity(objectXYZ(reflectance, cg::cieD65(), cg::cie1931(kPrintGrid))));
             const cg::Image diagram = chromaticityDiagram(size, marks);
             cg::saveImage(diagram, (out / "chromaticity.png").string());
             if (!flags.quiet) std::printf("wrote %s\n", (out / "chromaticity.png").c_str());

@@ -71,8 +71,8 @@ inline std::vector<glm::dvec2> spectrumLocus() {
 
 // The chromaticity diagram, `width` pixels wide: inside the locus each chromaticity as the
 // brightest colour of it the screen can show (Tasks 28.2, 28.3, and your desaturateToGamut of
-// Task 28.5 for the chromaticities outside sRGB's triangle); outside the locus, grey. On top, the locus in
-// black, sRGB's triangle in white, D65 as a black dot, and a ring at each of `marks`.
+// Task 28.5 for the chromaticities outside sRGB's triangle); outside the locus, grey. On top, the
+// locus in black, sRGB's triangle in white, D65 as a black dot, and a ring at each of `marks`.
 inline cg::Image chromaticityDiagram(int width = kDiagramWidth,
                                      const std::vector<Chromaticity>& marks = {}) {
     const int height = diagramHeight(width);
@@ -119,10 +119,10 @@ struct RampPair {
     RGB from, to;
 };
 constexpr std::array<RampPair, 4> kRampPairs = {{
-    {{0, 0, 0}, {1, 1, 1}},      // black to white: where is the middle grey?
-    {{1, 0, 0}, {0, 0, 1}},      // red to blue: through magenta, or through green?
-    {{1, 1, 0}, {0, 0, 1}},      // yellow to blue, complementary: through grey
-    {{1, 0.2, 0}, {0.3, 0, 1}},  // orange to violet: HSV's short way crosses red
+    {{0, 0, 0}, {1, 1, 1}},     // black to white: where is the middle grey?
+    {{1, 0, 0}, {0, 0, 1}},     // red to blue: through magenta, or through green?
+    {{1, 1, 0}, {0, 0, 1}},     // yellow to blue, complementary: through grey
+    {{1, 0.2, 0}, {0.3, 0, 1}}, // orange to violet: HSV's short way crosses red
 }};
 constexpr int kRampWidth = 256, kRampRow = 24; // pixels
 

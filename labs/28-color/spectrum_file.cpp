@@ -58,7 +58,8 @@ cg::Spectrum parseReflectance(const std::string& text, const std::string& name) 
         double nm, value;
         std::string why;
         if (!readNumber(w[0], nm, why) || !readNumber(w[1], value, why))
-            throw cg::InputError(name, lineNumber, "expected two numbers (nm, reflectance): " + why);
+            throw cg::InputError(name, lineNumber,
+                                 "expected two numbers (nm, reflectance): " + why);
         if (!(nm > 0)) throw cg::InputError(name, lineNumber, "a wavelength must be > 0 nm");
         if (value < 0 || value > 1)
             throw cg::InputError(name, lineNumber,

@@ -62,8 +62,8 @@ glm::dmat3 rgbToXYZMatrix(Chromaticity red, Chromaticity green, Chromaticity blu
                           Chromaticity white) {
     for (const Chromaticity& c : {red, green, blue, white})
         if (!(c.y > 0))
-            throw cg::InputError("rgbToXYZMatrix: a chromaticity with y = " +
-                                 std::to_string(c.y) + " has no colour of luminance 1");
+            throw cg::InputError("rgbToXYZMatrix: a chromaticity with y = " + std::to_string(c.y) +
+                                 " has no colour of luminance 1");
     const glm::dmat3 primaries(fromChromaticity(red, 1), fromChromaticity(green, 1),
                                fromChromaticity(blue, 1)); // columns
     const double det = glm::determinant(primaries);
@@ -182,18 +182,13 @@ RGB hsvToRgb(const HSV& hsv) {
     const double chroma = v * s;
     double h = std::isfinite(hsv.h) ? std::fmod(hsv.h, 360.0) : 0.0;
     if (h < 0) h += 360;
-    const double hp = h >= 360 ? 0 : h / 60; // [0, 6): which sixth of the hexagon
-    const double x = 1 - std::fabs(std::fmod(hp, 2.0) - 1); // the middle channel, 0 to 1 and back
-    RGB ramp;
-    switch (int(hp)) {
-    case 0: ramp = {1, x, 0}; break;
-    case 1: ramp = {x, 1, 0}; break;
-    case 2: ramp = {0, 1, x}; break;
-    case 3: ramp = {0, x, 1}; break;
-    case 4: ramp = {x, 0, 1}; break;
-    default: ramp = {1, 0, x}; break;
-    }
-    return ramp * chroma + RGB(v - chroma);
+    // Each channel falls from v to v - chroma and back around the hexagon: red is full from
+    // 300 to 60 degrees, green from 60 to 180, blue from 180 to 300, with 60-degree ramps.
+    auto channel = [&](double n) {
+        const double k = std::fmod(n + h / 60, 6.0);
+        return v - chroma * std::clamp(std::min(k, 4 - k), 0.0, 1.0);
+    };
+    return {channel(5), channel(3), channel(1)};
 }
 
 // Task 28.7: the same hue as HSV; lightness is the mean of the largest and smallest channel,

@@ -68,7 +68,9 @@ TEST(Extremes, Task2_MonochromaticEndsOfTheLocus) {
     const cg::ColourMatchingFunctions& cmf = cg::cie1931();
     const struct {
         double nm, x, y;
-    } ends[] = {{360, 0.17556, 0.00529}, {380, 0.17411, 0.00496}, {780, 0.73469, 0.26531},
+    } ends[] = {{360, 0.17556, 0.00529},
+                {380, 0.17411, 0.00496},
+                {780, 0.73469, 0.26531},
                 {830, 0.73469, 0.26531}};
     for (const auto& e : ends) {
         const Chromaticity c =
@@ -139,8 +141,8 @@ TEST(Extremes, Task5_OutOfGamutColours) {
         << "Y below 0: black";
     // Monochromatic 520 nm light at Y = 0.3: negative red, desaturated to Y = 0.3 in gamut.
     const cg::ColourMatchingFunctions& cmf = cg::cie1931();
-    const XYZ g = XYZ(cmf.xBar.at(520), cmf.yBar.at(520), cmf.zBar.at(520)) *
-                  (0.3 / cmf.yBar.at(520));
+    const XYZ g =
+        XYZ(cmf.xBar.at(520), cmf.yBar.at(520), cmf.zBar.at(520)) * (0.3 / cmf.yBar.at(520));
     const RGB rgb = lcmsLinearSrgb().fromXYZ(g);
     ASSERT_LT(rgb.r, 0.0);
     const RGB mapped = desaturateToGamut(rgb), clipped = clipToGamut(rgb);
@@ -234,12 +236,21 @@ TEST(BadInput, Task1_IlluminantWithNoLight) {
 }
 
 TEST(BadInput, Task3_PrimariesThatSpanNothing) {
-    expectRefused([] { rgbToXYZMatrix({0.2, 0.2}, {0.4, 0.4}, {0.6, 0.6}, kD65White); },
-                  "collinear primaries");
-    expectRefused([] { rgbToXYZMatrix(kSrgbRed, {0.3, 0.0}, kSrgbBlue, kD65White); },
-                  "a primary with y = 0");
-    expectRefused([] { rgbToXYZMatrix(kSrgbRed, kSrgbGreen, kSrgbBlue, {0.3, kNaN}); },
-                  "a white with y NaN");
+    expectRefused(
+        [] {
+            rgbToXYZMatrix({0.2, 0.2}, {0.4, 0.4}, {0.6, 0.6}, kD65White);
+        },
+        "collinear primaries");
+    expectRefused(
+        [] {
+            rgbToXYZMatrix(kSrgbRed, {0.3, 0.0}, kSrgbBlue, kD65White);
+        },
+        "a primary with y = 0");
+    expectRefused(
+        [] {
+            rgbToXYZMatrix(kSrgbRed, kSrgbGreen, kSrgbBlue, {0.3, kNaN});
+        },
+        "a white with y NaN");
 }
 
 TEST(BadInput, Task6_WhiteWithoutLight) {

@@ -24,8 +24,12 @@ using color::XYZ;
 
 // ---- LittleCMS ----------------------------------------------------------------------------
 
-inline cmsCIEXYZ toCms(const XYZ& c) { return {c.x, c.y, c.z}; }
-inline XYZ fromCms(const cmsCIEXYZ& c) { return {c.X, c.Y, c.Z}; }
+inline cmsCIEXYZ toCms(const XYZ& c) {
+    return {c.x, c.y, c.z};
+}
+inline XYZ fromCms(const cmsCIEXYZ& c) {
+    return {c.X, c.Y, c.Z};
+}
 
 // sRGB's white as LittleCMS takes it: the chromaticity (0.3127, 0.3290) with Y = 1.
 inline cmsCIEXYZ srgbWhite() {
@@ -143,7 +147,9 @@ inline std::string str(const glm::dvec3& v) {
     s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
     return s.str();
 }
-inline std::string str(const Lab& v) { return str(glm::dvec3(v.L, v.a, v.b)); }
+inline std::string str(const Lab& v) {
+    return str(glm::dvec3(v.L, v.a, v.b));
+}
 inline std::string sci(double v) {
     std::ostringstream s;
     s.precision(3);
@@ -157,11 +163,10 @@ inline double largestDifference(const glm::dvec3& a, const glm::dvec3& b) {
     if (!finite(a) || !finite(b)) return INFINITY;
     return std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
 }
-inline ::testing::AssertionResult near(const glm::dvec3& got, const glm::dvec3& want,
-                                       double tol) {
+inline ::testing::AssertionResult near(const glm::dvec3& got, const glm::dvec3& want, double tol) {
     if (largestDifference(got, want) <= tol) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "got " << str(got) << ", want " << str(want)
-                                         << " (to " << tol << ")";
+    return ::testing::AssertionFailure()
+           << "got " << str(got) << ", want " << str(want) << " (to " << tol << ")";
 }
 inline ::testing::AssertionResult near(const Lab& got, const Lab& want, double tol) {
     return near(glm::dvec3(got.L, got.a, got.b), glm::dvec3(want.L, want.a, want.b), tol);

@@ -17,8 +17,8 @@ std::vector<RGB> someColours() {
         for (double g : {0.0, 0.5, 1.0})
             for (double b : {0.0, 0.5, 1.0})
                 c.emplace_back(r, g, b);
-    for (const RGB& x : {RGB(0.2, 0.4, 0.6), RGB(0.9, 0.3, 0.5), RGB(0.01, 0.002, 0.03),
-                         RGB(0.75, 0.8, 0.1)})
+    for (const RGB& x :
+         {RGB(0.2, 0.4, 0.6), RGB(0.9, 0.3, 0.5), RGB(0.01, 0.002, 0.03), RGB(0.75, 0.8, 0.1)})
         c.push_back(x);
     return c;
 }
@@ -60,9 +60,8 @@ TEST(Unit, Task1_IlluminantAWhitePoint) {
 TEST(Unit, Task1_LightIsTheSumOverTheObserversGrid) {
     const cg::ColourMatchingFunctions& cmf = cg::cie1931();
     const XYZ e = lightXYZ(cg::constantSpectrum(grid1nm(), 1), cmf);
-    EXPECT_TRUE(near(e, XYZ(cg::integrate(cmf.xBar), cg::integrate(cmf.yBar),
-                            cg::integrate(cmf.zBar)),
-                     1e-9))
+    EXPECT_TRUE(near(
+        e, XYZ(cg::integrate(cmf.xBar), cg::integrate(cmf.yBar), cg::integrate(cmf.zBar)), 1e-9))
         << "equal energy: Σ x̄ Δλ, Σ ȳ Δλ, Σ z̄ Δλ (§28.8.1)";
     // A ramp on 10 nm from 400 to 700 nm: the observer's 1 nm grid reads it between samples.
     const cg::WavelengthGrid coarse = cg::wavelengthGrid(400, 700, 10);
@@ -89,8 +88,8 @@ TEST(Unit, Task1_ReflectanceScalesTheWhite) {
     double white = 0;
     for (std::size_t i = 0; i < grid5nm().count; ++i) {
         const double nm = grid5nm().nm(i);
-        want += s.values[i] * tomato.at(nm) * XYZ(cmf.xBar.values[i], cmf.yBar.values[i],
-                                                  cmf.zBar.values[i]);
+        want += s.values[i] * tomato.at(nm) *
+                XYZ(cmf.xBar.values[i], cmf.yBar.values[i], cmf.zBar.values[i]);
         white += s.values[i] * cmf.yBar.values[i];
     }
     EXPECT_TRUE(near(objectXYZ(tomato, cg::cieD65(), cmf), want / white, 1e-12)) << kWhiteHint;
@@ -120,8 +119,8 @@ TEST(Unit, Task2_MatchesLittleCms) {
 
 // IEC 61966-2-1 prints sRGB's matrix to four decimals.
 TEST(Unit, Task3_SrgbMatrixIsTheStandards) {
-    const double iec[3][3] = {{0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722},
-                              {0.0193, 0.1192, 0.9505}};
+    const double iec[3][3] = {
+        {0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722}, {0.0193, 0.1192, 0.9505}};
     const glm::dmat3 m = rgbToXYZMatrix(kSrgbRed, kSrgbGreen, kSrgbBlue, kD65White);
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col)
@@ -229,9 +228,9 @@ TEST(Unit, Task5_ClipClampsEachChannel) {
 // stays on the line from the grey to the colour, and moves no further than it must: one
 // channel lands on 0 or 1.
 TEST(Unit, Task5_DesaturateKeepsLuminance) {
-    const glm::dvec3 yRow = glm::dvec3(lcmsLinearSrgb().toXYZ(RGB(1, 0, 0)).y,
-                                       lcmsLinearSrgb().toXYZ(RGB(0, 1, 0)).y,
-                                       lcmsLinearSrgb().toXYZ(RGB(0, 0, 1)).y);
+    const glm::dvec3 yRow =
+        glm::dvec3(lcmsLinearSrgb().toXYZ(RGB(1, 0, 0)).y, lcmsLinearSrgb().toXYZ(RGB(0, 1, 0)).y,
+                   lcmsLinearSrgb().toXYZ(RGB(0, 0, 1)).y);
     for (const RGB& c : {RGB(1.2, 0.5, -0.1), RGB(-0.2, 0.6, 0.3), RGB(0.1, 1.3, 0.2),
                          RGB(1.5, -0.3, 0.9), RGB(-0.05, -0.01, 0.8)}) {
         const RGB got = desaturateToGamut(c);
@@ -302,13 +301,13 @@ TEST(Unit, Task7_KnownValues) {
     };
     for (const auto& c : cases) {
         const HSV hsv = rgbToHsv(c.rgb);
-        EXPECT_TRUE(near(glm::dvec3(hsv.h, hsv.s, hsv.v), glm::dvec3(c.hsv.h, c.hsv.s, c.hsv.v),
-                         1e-9))
+        EXPECT_TRUE(
+            near(glm::dvec3(hsv.h, hsv.s, hsv.v), glm::dvec3(c.hsv.h, c.hsv.s, c.hsv.v), 1e-9))
             << "HSV of " << str(c.rgb) << ": v the largest channel, s the chroma over v, h from "
             << "which channel is largest, 60 degrees a sixth (§28.17)";
         const HLS hls = rgbToHls(c.rgb);
-        EXPECT_TRUE(near(glm::dvec3(hls.h, hls.l, hls.s), glm::dvec3(c.hls.h, c.hls.l, c.hls.s),
-                         1e-9))
+        EXPECT_TRUE(
+            near(glm::dvec3(hls.h, hls.l, hls.s), glm::dvec3(c.hls.h, c.hls.l, c.hls.s), 1e-9))
             << "HLS of " << str(c.rgb) << ": l the mean of the largest and smallest channel "
             << "(§28.17)";
         EXPECT_TRUE(near(hsvToRgb(c.hsv), c.rgb, 1e-12)) << "back from HSV " << str(c.rgb);
@@ -361,11 +360,10 @@ TEST(Unit, Task8_LabMatchesLittleCms) {
         for (double t : {0.25, 0.5, 0.75}) {
             const Lab a = lcmsLab(srgb.toXYZ(p[0]), kD65WhiteXYZ),
                       b = lcmsLab(srgb.toXYZ(p[1]), kD65WhiteXYZ);
-            const Lab m{(1 - t) * a.L + t * b.L, (1 - t) * a.a + t * b.a,
-                        (1 - t) * a.b + t * b.b};
+            const Lab m{(1 - t) * a.L + t * b.L, (1 - t) * a.a + t * b.a, (1 - t) * a.b + t * b.b};
             const RGB want = srgb.fromXYZ(lcmsXYZ(m, kD65WhiteXYZ));
-            worst = std::max(worst,
-                             largestDifference(interpolate(p[0], p[1], t, Space::Lab), want));
+            worst =
+                std::max(worst, largestDifference(interpolate(p[0], p[1], t, Space::Lab), want));
             EXPECT_TRUE(near(interpolate(p[0], p[1], t, Space::Lab), want, 1e-6))
                 << str(p[0]) << " to " << str(p[1]) << ", t = " << t
                 << ": to XYZ, to L*a*b* relative to D65, mix, and back (§28.9, §28.18)";

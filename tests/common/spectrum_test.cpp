@@ -23,8 +23,12 @@ XYZ whitePoint(const cg::Spectrum& illuminant, const cg::WavelengthGrid& grid) {
     return {k * cg::integrate(light, cmf.xBar), 100, k * cg::integrate(light, cmf.zBar)};
 }
 
-double chromaticityX(const XYZ& c) { return c.X / (c.X + c.Y + c.Z); }
-double chromaticityY(const XYZ& c) { return c.Y / (c.X + c.Y + c.Z); }
+double chromaticityX(const XYZ& c) {
+    return c.X / (c.X + c.Y + c.Z);
+}
+double chromaticityY(const XYZ& c) {
+    return c.Y / (c.X + c.Y + c.Z);
+}
 
 // CIE 15's tables of colorimetry are computed at 5 nm from 380 to 780 nm.
 const cg::WavelengthGrid k5nm = cg::wavelengthGrid(380, 780, 5);

@@ -66,7 +66,7 @@ TEST(Hidden, Task8_CyanToOrange) {
 }
 
 TEST(Hidden, Task5_LargerDiagram) {
-    cg::testing::expectMatchesReferenceIn(CG_LAB_HIDDEN_REF_DIR, "chromaticity_300",
-                                          chromaticityDiagram(300), "a hidden variant: 300 pixels wide",
-                                          cg::testing::labThresholds());
+    cg::testing::expectMatchesReferenceIn(
+        CG_LAB_HIDDEN_REF_DIR, "chromaticity_300", chromaticityDiagram(300),
+        "a hidden variant: 300 pixels wide", cg::testing::labThresholds());
 }
