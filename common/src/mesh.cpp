@@ -113,7 +113,7 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
     const int w = style.width, h = style.height;
     const bool ortho = camera.projection == Camera::Projection::Orthographic;
     const double window = camera.viewWindowHeight();
-    const glm::dvec3 forward = glm::normalize(camera.target - camera.position);
+    const glm::dvec3 forward = -glm::dvec3(camera.cameraToWorld()[2]); // the view direction
     Image image(w, h, 3);
     parallelTiles(w, h, 16, [&](const Tile& tile) {
         for (int y = tile.y0; y < tile.y1; ++y)
