@@ -319,6 +319,23 @@ cg_add_lab(33-shaders
     WINDOW_TEST phong.png --shader phong --width 96 --height 96
     PICTURE shaders.png)
 
+# Lab 35's tests hold the student's integrators against Boost.Odeint's runge_kutta4 and its
+# adaptive runge_kutta_dopri5 on the same systems (TEST_LIBS: header-only, so the rubric's
+# reference_headers refuses a submission that includes it). One test file includes it.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/35-dynamics)
+    find_package(Boost 1.65 REQUIRED)
+    add_library(cg_odeint INTERFACE)
+    target_link_libraries(cg_odeint INTERFACE Boost::headers)
+    cg_add_lab(35-dynamics
+        TITLE   "Motion: key poses, particles and springs, collisions, ODE integrators"
+        HEADER  dynamics.h
+        STUDENT dynamics.cpp
+        TEST_LIBS cg_odeint
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST particles.png --steps-per-second 200
+        PICTURE particles.png)
+endif()
+
 cg_write_lab_manifest()
 
 # A driver copied out of the build's bin/ cannot find the kit (cg-source-root.txt is beside it):
