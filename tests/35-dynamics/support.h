@@ -87,6 +87,17 @@ inline Vec3 keplerX(double e, double t) {
     return Vec3(std::cos(E) - e, std::sqrt(1 - e * e) * std::sin(E), 0);
 }
 
+// The velocity of a path just after and just before t, from one side only (a key joins two
+// different cubics): (-3 f(t) + 4 f(t + h) - f(t + 2h)) / 2h, exact for quadratics, h = 1e-4.
+template <typename F> Vec3 velocityAfter(F f, double t) {
+    const double h = 1e-4;
+    return (-3.0 * f(t) + 4.0 * f(t + h) - f(t + 2 * h)) / (2 * h);
+}
+template <typename F> Vec3 velocityBefore(F f, double t) {
+    const double h = 1e-4;
+    return (3.0 * f(t) - 4.0 * f(t - h) + f(t - 2 * h)) / (2 * h);
+}
+
 // Runs `steps` steps of an integrator from a state.
 inline State integrate(Integrator m, const Accelerations& f, State s, double dt, long steps) {
     for (long k = 0; k < steps; ++k)

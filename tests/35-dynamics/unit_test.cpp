@@ -82,12 +82,11 @@ TEST(Unit, Task1_UniformKeysMatchGlmCatmullRom) {
 // neighbouring intervals differ in length.
 TEST(Unit, Task1_VelocityContinuousAtKeys) {
     const std::vector<KeyPose> keys = keysAt(kUneven);
-    const double h = 1e-6;
     for (std::size_t j = 1; j + 1 < keys.size(); ++j) {
         const double t = keys[j].time;
         const Vec3 want = (kPoints[j + 1] - kPoints[j - 1]) / (kUneven[j + 1] - kUneven[j - 1]);
-        const Vec3 before = (keyPose(keys, t).position - keyPose(keys, t - h).position) / h;
-        const Vec3 after = (keyPose(keys, t + h).position - keyPose(keys, t).position) / h;
+        auto at = [&](double time) { return keyPose(keys, time).position; };
+        const Vec3 before = velocityBefore(at, t), after = velocityAfter(at, t);
         EXPECT_TRUE(near(before, want, 1e-4) && near(after, want, 1e-4))
             << "at the key " << j << " (t = " << t << " s) the velocity is " << str(before)
             << " before and " << str(after) << " after, not V_j = " << str(want)

@@ -15,11 +15,10 @@ TEST(Hidden, Task1_OtherKeys) {
     for (std::size_t j = 0; j < keys.size(); ++j)
         EXPECT_TRUE(near(keyPose(keys, times[j]).position, p[j], 1e-13))
             << "a hidden variant: key " << j;
-    const double h = 1e-6;
     for (std::size_t j = 1; j + 1 < keys.size(); ++j) {
         const Vec3 want = (p[j + 1] - p[j - 1]) / (times[j + 1] - times[j - 1]);
-        const Vec3 after = (keyPose(keys, times[j] + h).position - p[j]) / h;
-        const Vec3 before = (p[j] - keyPose(keys, times[j] - h).position) / h;
+        auto at = [&](double t) { return keyPose(keys, t).position; };
+        const Vec3 after = velocityAfter(at, times[j]), before = velocityBefore(at, times[j]);
         EXPECT_TRUE(near(after, want, 1e-4) && near(before, want, 1e-4))
             << "a hidden variant: the velocity at key " << j;
     }
