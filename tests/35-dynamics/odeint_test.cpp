@@ -200,7 +200,7 @@ TEST(Unit, Task5_Rk4FollowsDopri5) {
 
 // ---------------------------------------------------------------- the rope's forces
 
-// The rope of scenes.h (no collisions) for 0.3 s, integrated both times by Odeint's
+// The rope of scenes.h (its first bead pinned, no collisions) for 0.3 s, integrated both times by Odeint's
 // Dormand-Prince: once on your accelerations, once on the tests' own sum of the forces.
 TEST(Unit, Task2_RopeTrajectoryMatchesOdeint) {
     const World w = ropeWorld();
@@ -220,6 +220,8 @@ TEST(Unit, Task2_RopeTrajectoryMatchesOdeint) {
             a[sp.a] += f / w.system.mass[sp.a];
             a[sp.b] -= f / w.system.mass[sp.b];
         }
+        for (std::size_t i = 0; i < s.x.size(); ++i)
+            if (std::isinf(w.system.mass[i])) a[i] = Vec3(0.0); // the pinned first bead
     };
     // Kick the rope sideways so every spring stretches and turns.
     State start = w.start;
