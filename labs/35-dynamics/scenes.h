@@ -35,11 +35,12 @@ inline void advance(const World& world, Integrator method, State& state, double 
     };
     const std::vector<Vec3> before = state.x;
     step(method, accel, state, dt);
-    for (std::size_t i = 0; i < state.x.size(); ++i) {
+    for (std::size_t particle = 0; particle < state.x.size(); ++particle) {
+        Vec3 &x = state.x[particle], &v = state.v[particle];
         for (const Plane& p : world.planes)
-            collidePlane(p, world.contact, before[i], state.x[i], state.v[i]);
+            collidePlane(p, world.contact, before[particle], x, v);
         for (const Sphere& s : world.spheres)
-            collideSphere(s, world.contact, state.x[i], state.v[i]);
+            collideSphere(s, world.contact, x, v);
     }
 }
 
@@ -54,9 +55,10 @@ inline double energy(const System& system, const State& state) {
         e += 0.5 * m * glm::dot(state.v[i], state.v[i]) - m * glm::dot(system.gravity, state.x[i]);
         if (system.attraction != 0) e -= system.attraction * m / glm::length(state.x[i]);
     }
-    for (const Spring& s : system.springs) {
-        const double stretch = glm::distance(state.x[s.a], state.x[s.b]) - s.restLength;
-        e += 0.5 * s.stiffness * stretch * stretch;
+    for (const Spring& spring : system.springs) {
+        const double stretch =
+            glm::distance(state.x[spring.a], state.x[spring.b]) - spring.restLength;
+        e += 0.5 * spring.stiffness * stretch * stretch;
     }
     return e;
 }
