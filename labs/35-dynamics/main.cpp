@@ -116,14 +116,17 @@ Drift energyDrift(const World& w, Integrator method, double dt, long steps) {
 // (1000 steps a period), each over 1e5 steps.
 void printDrifts() {
     constexpr long kSteps = 100000;
+    std::vector<std::pair<Drift, Drift>> drifts; // all measured first: nothing printed half-way
+    for (const IntegratorInfo& i : kIntegrators)
+        drifts.emplace_back(energyDrift(oscillatorWorld(), i.method, 0.01, kSteps),
+                            energyDrift(keplerWorld(0.5), i.method, 2 * M_PI / 1000, kSteps));
     std::printf("energy drift |E - E0| / |E0| after %ld steps (the largest on the way in "
                 "brackets):\n%-18s %-26s %-26s\n",
                 kSteps, "", "spring, dt = 0.01 s", "orbit, 1000 steps a period");
-    for (const IntegratorInfo& i : kIntegrators) {
-        const Drift spring = energyDrift(oscillatorWorld(), i.method, 0.01, kSteps);
-        const Drift orbit = energyDrift(keplerWorld(0.5), i.method, 2 * M_PI / 1000, kSteps);
-        std::printf("%-18s %9.3g (%9.3g)      %9.3g (%9.3g)\n", i.name, spring.end, spring.largest,
-                    orbit.end, orbit.largest);
+    for (std::size_t k = 0; k < drifts.size(); ++k) {
+        const auto& [spring, orbit] = drifts[k];
+        std::printf("%-18s %9.3g (%9.3g)      %9.3g (%9.3g)\n", kIntegrators[k].name, spring.end,
+                    spring.largest, orbit.end, orbit.largest);
     }
 }
 
