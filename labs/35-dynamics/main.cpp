@@ -10,7 +10,7 @@
 //   tools/labs run 35-dynamics -- --integrator rk4      the rope and the bounce with RK4
 //   tools/labs run 35-dynamics -- --steps-per-second 200 --restitution 0.8
 //   tools/labs run 35-dynamics -- --keys labs/35-dynamics/data/glider.txt
-//   tools/labs run 35-dynamics -- --study               also study.csv, study.png, study_time.png
+//   tools/labs run 35-dynamics -- --study               also study.csv and three plots
 // clang-format on
 //
 // Key-poses files: one key a line, "time x y z angle axis_x axis_y axis_z" (s, m, degrees),
@@ -138,11 +138,13 @@ void runStudy(const fs::path& out, bool quiet) {
     const std::vector<int> stepCounts = {32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384};
     cg::CsvTable csv({"integrator", "steps", "dt_s", "position_error_m", "energy_error",
                       "seconds"});
-    cg::LogLogPlot error("One orbit (e = 0.5) in N steps: how far from its start it ends",
-                         "time step dt (s)", "distance from the start after one period (m)");
-    cg::LogLogPlot time("The same runs: error against time",
+    cg::LogLogPlot energyPlot("One orbit (e = 0.5) in N steps: the energy error",
+                              "time step dt (s)", "largest |E - E0| / |E0| over the period");
+    cg::LogLogPlot time("The same runs: energy error against time",
                         "time for one period (s, median of 5 runs)",
-                        "distance from the start after one period (m)");
+                        "largest |E - E0| / |E0| over the period");
+    cg::LogLogPlot position("The same runs: how far from its start the planet ends",
+                            "time step dt (s)", "distance from the start after one period (m)");
     const World w = keplerWorld(0.5);
     const Accelerations accel = [&](const State& q, std::vector<Vec3>& a) {
         accelerations(w.system, q, a);
@@ -151,7 +153,7 @@ void runStudy(const fs::path& out, bool quiet) {
         std::printf("\n%-17s %6s %10s | %11s %11s %11s\n", "integrator", "steps", "dt s",
                     "position m", "energy", "seconds");
     for (const IntegratorInfo& info : kIntegrators) {
-        std::vector<double> dts, errs, secs;
+        std::vector<double> dts, errs, energies, secs;
         for (int n : stepCounts) {
             const double dt = 2 * M_PI / n;
             State s = w.start;
@@ -159,7 +161,7 @@ void runStudy(const fs::path& out, bool quiet) {
             double energyError = 0;
             for (int k = 0; k < n; ++k) {
                 step(info.method, accel, s, dt);
-                energyError = std::max(energyError, std::fabs(energy(w.system, s) - e0) / 0.5);
+                energyError = std::max(energyError, std::fabs(energy(w.system, s) - e0) / std::fabs(e0));
             }
             const double err = glm::distance(s.x[0], w.start.x[0]);
             volatile double sink = 0;
@@ -174,21 +176,26 @@ void runStudy(const fs::path& out, bool quiet) {
                         cg::CsvTable::number(seconds)});
             dts.push_back(dt);
             errs.push_back(err);
+            energies.push_back(energyError);
             secs.push_back(seconds);
             if (!quiet)
                 std::printf("%-17s %6d %10.3g | %11.3g %11.3g %11.3g\n", info.name, n, dt, err,
                             energyError, seconds);
         }
-        error.add(info.name, dts, errs);
-        time.add(info.name, secs, errs);
+        energyPlot.add(info.name, dts, energies);
+        time.add(info.name, secs, energies);
+        position.add(info.name, dts, errs);
     }
-    error.setLegendCorner(cg::Corner::BottomRight);
+    energyPlot.setLegendCorner(cg::Corner::BottomRight);
     time.setLegendCorner(cg::Corner::TopRight);
+    position.setLegendCorner(cg::Corner::BottomRight);
     csv.save((out / "study.csv").string());
-    error.savePng((out / "study.png").string(), 800, 560);
+    energyPlot.savePng((out / "study.png").string(), 800, 560);
     time.savePng((out / "study_time.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_time.png").c_str());
+    position.savePng((out / "study_position.png").string(), 800, 560);
+    std::printf("wrote %s\nwrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
+                (out / "study.png").c_str(), (out / "study_time.png").c_str(),
+                (out / "study_position.png").c_str());
 }
 
 } // namespace
@@ -269,7 +276,7 @@ int main(int argc, char** argv) {
         }
         if (!flags.quiet) tasks.attempt("the energy drift after 1e5 steps", printDrifts);
         if (flags.study)
-            tasks.attempt("study.csv, study.png and study_time.png",
+            tasks.attempt("study.csv, study.png, study_time.png and study_position.png",
                           [&] { runStudy(out, flags.quiet); });
         tasks.finish(); // exit code 2 naming what is left, once the pictures are written
     });
