@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
@@ -88,49 +89,75 @@ Camera frameMesh(const TriMesh& mesh, const glm::dvec3& direction, double vertic
     return camera;
 }
 
-Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style) {
-    const std::string problem = meshProblem(mesh);
-    if (!problem.empty()) throw InputError("renderMesh: " + problem);
-    if (style.width < 1 || style.height < 1)
-        throw InputError("renderMesh: the picture must be at least 1 x 1 pixels");
-    if (const char* why = cameraProblem(camera); why && *why)
-        throw InputError(std::string("renderMesh: ") + why);
+namespace {
 
+// The mesh as the ray tracer's scene, and the ray through each pixel's centre: what renderMesh
+// and meshHits share, so that both see exactly the same triangle at every pixel.
+struct MeshRays {
     Scene scene;
-    scene.camera = camera;
-    scene.triangles.reserve(mesh.triangles.size());
-    for (const glm::ivec3& t : mesh.triangles) {
-        Triangle tri;
-        for (int k = 0; k < 3; ++k) tri.p[k] = mesh.positions[size_t(t[k])];
-        const glm::dvec3 n = glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
-        const double len = glm::length(n);
-        for (int k = 0; k < 3; ++k) tri.n[k] = len > 0 ? n / len : glm::dvec3(0.0, 0.0, 1.0);
-        scene.triangles.push_back(tri);
-    }
-    const RayScene rays(scene);
+    std::unique_ptr<RayScene> rays;
+    Camera camera;
+    int w, h;
+    glm::dmat4 fromCamera;
+    bool ortho;
+    double window;
 
+    MeshRays(const TriMesh& mesh, const Camera& cam, int width, int height, const char* who)
+        : camera(cam), w(width), h(height) {
+        const std::string problem = meshProblem(mesh);
+        if (!problem.empty()) throw InputError(std::string(who) + ": " + problem);
+        if (width < 1 || height < 1)
+            throw InputError(std::string(who) + ": the picture must be at least 1 x 1 pixels");
+        if (const char* why = cameraProblem(cam); why && *why)
+            throw InputError(std::string(who) + ": " + why);
+        scene.camera = cam;
+        scene.triangles.reserve(mesh.triangles.size());
+        for (const glm::ivec3& t : mesh.triangles) {
+            Triangle tri;
+            for (int k = 0; k < 3; ++k) tri.p[k] = mesh.positions[size_t(t[k])];
+            const glm::dvec3 n = glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
+            const double len = glm::length(n);
+            for (int k = 0; k < 3; ++k) tri.n[k] = len > 0 ? n / len : glm::dvec3(0.0, 0.0, 1.0);
+            scene.triangles.push_back(tri);
+        }
+        rays = std::make_unique<RayScene>(scene);
+        fromCamera = cam.cameraToWorld();
+        ortho = cam.projection == Camera::Projection::Orthographic;
+        window = cam.viewWindowHeight();
+    }
+
+    // The ray through the centre of pixel (x, y); dir is not unit.
+    void eyeRay(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const {
+        const double aspect = double(w) / h;
+        // The pixel centre on the view window at distance 1 (camera space, -z forward).
+        const double u = (2.0 * (x + 0.5) / w - 1.0) * 0.5 * window * aspect;
+        const double v = (1.0 - 2.0 * (y + 0.5) / h) * 0.5 * window;
+        if (ortho) {
+            origin = glm::dvec3(fromCamera * glm::dvec4(u, v, 0.0, 1.0));
+            dir = glm::dvec3(fromCamera * glm::dvec4(0.0, 0.0, -1.0, 0.0));
+        } else {
+            origin = camera.position;
+            dir = glm::dvec3(fromCamera * glm::dvec4(u, v, -1.0, 0.0));
+        }
+    }
+};
+
+} // namespace
+
+Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style) {
+    const MeshRays view(mesh, camera, style.width, style.height, "renderMesh");
+    const Scene& scene = view.scene;
     const int w = style.width, h = style.height;
-    const double aspect = double(w) / h;
-    const glm::dmat4 fromCamera = camera.cameraToWorld();
-    const bool ortho = camera.projection == Camera::Projection::Orthographic;
-    const double window = camera.viewWindowHeight();
+    const bool ortho = view.ortho;
+    const double window = view.window;
     Image image(w, h, 3);
     parallelTiles(w, h, 16, [&](const Tile& tile) {
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
-                // The pixel centre on the view window at distance 1 (camera space, -z forward).
-                const double u = (2.0 * (x + 0.5) / w - 1.0) * 0.5 * window * aspect;
-                const double v = (1.0 - 2.0 * (y + 0.5) / h) * 0.5 * window;
                 glm::dvec3 origin, dir;
-                if (ortho) {
-                    origin = glm::dvec3(fromCamera * glm::dvec4(u, v, 0.0, 1.0));
-                    dir = glm::dvec3(fromCamera * glm::dvec4(0.0, 0.0, -1.0, 0.0));
-                } else {
-                    origin = camera.position;
-                    dir = glm::dvec3(fromCamera * glm::dvec4(u, v, -1.0, 0.0));
-                }
+                view.eyeRay(x, y, origin, dir);
                 glm::vec3 colour = style.background;
-                const auto hit = rays.closestHit(origin, dir, camera.zNear);
+                const auto hit = view.rays->closestHit(origin, dir, camera.zNear);
                 if (hit) {
                     const glm::dvec3 n = hit->faceNormal;
                     const glm::dvec3 unitDir = glm::normalize(dir);
@@ -164,6 +191,28 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
             }
     });
     return image;
+}
+
+std::vector<MeshHit> meshHits(const TriMesh& mesh, const Camera& camera, int width, int height) {
+    const MeshRays view(mesh, camera, width, height, "meshHits");
+    std::vector<MeshHit> hits(size_t(width) * size_t(height));
+    parallelTiles(width, height, 16, [&](const Tile& tile) {
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                MeshHit& out = hits[size_t(y) * size_t(width) + size_t(x)];
+                glm::dvec3 dir;
+                view.eyeRay(x, y, out.origin, dir);
+                const double length = glm::length(dir);
+                out.direction = dir / length;
+                if (const auto hit = view.rays->closestHit(out.origin, dir, camera.zNear)) {
+                    out.triangle = hit->triangle;
+                    out.b1 = hit->b1;
+                    out.b2 = hit->b2;
+                    out.t = hit->t * length; // along the unit direction
+                }
+            }
+    });
+    return hits;
 }
 
 void saveObj(const TriMesh& mesh, const std::string& path) {

@@ -131,3 +131,35 @@ TEST(Mesh, ObjRoundTripsThroughTheLoader) {
 }
 
 } // namespace
+
+TEST(Mesh, HitsGiveTheTriangleAndItsBarycentricsAtEveryPixel) {
+    // The square from z = 2 with a 90-degree view covers pixels 16..47 of a 64 x 64 picture.
+    // Each pixel's hit names the triangle renderMesh shows there, and its weights rebuild the
+    // point where the pixel's ray meets z = 0: the ray through pixel (x, y) reaches z = 0 at
+    // (2 u, 2 v) with u, v the pixel centre on the view window at distance 1.
+    const cg::TriMesh m = square();
+    const std::vector<cg::MeshHit> hits = cg::meshHits(m, lookingDownZ(2), 64, 64);
+    ASSERT_EQ(hits.size(), 64u * 64u);
+    cg::MeshPicture style;
+    style.width = style.height = 64;
+    style.edges = false;
+    const cg::Image img = cg::renderMesh(m, lookingDownZ(2), style);
+    int covered = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const cg::MeshHit& h = hits[size_t(y) * 64 + size_t(x)];
+            EXPECT_EQ(h.triangle >= 0, img.rgb(x, y) != style.background) << x << ", " << y;
+            EXPECT_NEAR(glm::length(h.direction), 1.0, 1e-12);
+            EXPECT_EQ(h.origin, glm::dvec3(0, 0, 2));
+            if (h.triangle < 0) continue;
+            ++covered;
+            const glm::ivec3 t = m.triangles[size_t(h.triangle)];
+            const glm::dvec3 p = (1 - h.b1 - h.b2) * m.positions[size_t(t[0])] +
+                                 h.b1 * m.positions[size_t(t[1])] + h.b2 * m.positions[size_t(t[2])];
+            const glm::dvec3 expected(2 * ((x + 0.5) / 32 - 1), 2 * (1 - (y + 0.5) / 32), 0);
+            EXPECT_NEAR(glm::distance(p, expected), 0.0, 1e-5) << x << ", " << y;
+            EXPECT_NEAR(glm::distance(h.origin + h.t * h.direction, expected), 0.0, 1e-5);
+        }
+    EXPECT_EQ(covered, 32 * 32);
+    EXPECT_THROW(cg::meshHits(m, lookingDownZ(2), 0, 64), cg::InputError);
+}

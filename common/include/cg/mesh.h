@@ -59,6 +59,23 @@ struct MeshPicture {
 // Throws cg::InputError with meshProblem() if the mesh cannot be drawn.
 Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style = {});
 
+// What one pixel of a mesh's picture sees: the nearest triangle along the ray through the pixel's
+// centre (the same rays renderMesh casts), its barycentric weights and the ray. A lab that
+// shades a mesh its own way (flat, Gouraud, per-pixel normals) takes the visibility from here
+// and decides the colour itself.
+struct MeshHit {
+    int triangle = -1;     // index into TriMesh::triangles; -1: the ray hits nothing
+    double b1 = 0, b2 = 0; // barycentric weights of the triangle's corners 1 and 2 (corner 0's
+                           // is 1 - b1 - b2)
+    double t = 0;          // origin + t * direction is the hit point
+    glm::dvec3 origin{0.0};    // the ray: the eye (perspective) or a point of the view window
+    glm::dvec3 direction{0.0}; // unit, world space
+};
+
+// One MeshHit per pixel, row by row from the top (pixel (x, y) is hits[y * width + x]); rays
+// start at camera.zNear as renderMesh's do. Throws cg::InputError as renderMesh does.
+std::vector<MeshHit> meshHits(const TriMesh& mesh, const Camera& camera, int width, int height);
+
 // Writes the mesh as a Wavefront OBJ (v and f lines, 1-based), for a viewer such as Blender or
 // MeshLab. Throws cg::InputError naming the path if it cannot be written.
 void saveObj(const TriMesh& mesh, const std::string& path);
