@@ -114,6 +114,18 @@ cg_add_lab(04-corner-cutting
     WINDOW_TEST corner_cutting.png --steps 3
     PICTURE corner_cutting.png)
 
+# Lab 06 draws its scenes through the framework's ray queries (cg_mesh: Embree finds the
+# triangle each pixel sees); the student's code decides the colour.
+cg_add_lab(06-scene-graph-3d
+    TITLE   "Fixed-function 3D: a scene graph of reused components, WPF's reflectance model, flat and Gouraud shading"
+    HEADER  scene_graph.h
+    STUDENT scene_graph.cpp
+    GIVEN   scene_file.cpp renderer.cpp
+    LIBS    cg_mesh
+    DRIVER_LIBS cg_viewer
+    WINDOW_TEST phong.png --width 64 --height 48
+    PICTURE phong.png)
+
 cg_add_lab(07-geometry
     TITLE   "Essential geometry: lines, rays, spheres, barycentric coordinates, polygons"
     HEADER  geometry.h
