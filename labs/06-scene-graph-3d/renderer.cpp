@@ -118,7 +118,8 @@ Scene studyScene(int slices) {
 
 void runStudy(const std::string& out, bool quiet) {
     constexpr int kSize = 256;
-    const std::vector<int> levels = {6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+    // Past 192 slices fewer than one pixel in the outline is wrong: the measure reads 0.
+    const std::vector<int> levels = {6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192};
     // The exact sphere's silhouette seen from distance 4: a circle of angular radius
     // asin(1 / 4), so of radius tan(asin(1 / 4)) / tan(16 degrees) of half the picture.
     const double radiusPx =
@@ -150,9 +151,9 @@ void runStudy(const std::string& out, bool quiet) {
         RenderOptions o;
         o.width = o.height = kSize;
         o.shading = Shading::Flat;
-        const double flat = 1e3 * cg::medianSeconds(5, [&] { (void)render(scene, o); });
+        const double flat = 1e3 * cg::medianSeconds(7, [&] { (void)render(scene, o); });
         o.shading = Shading::Phong;
-        const double phong = 1e3 * cg::medianSeconds(5, [&] { (void)render(scene, o); });
+        const double phong = 1e3 * cg::medianSeconds(7, [&] { (void)render(scene, o); });
         const double tris = double(scene.meshes[0].triangles.size());
         csv.addRow({std::to_string(slices), std::to_string(long(tris)), cg::CsvTable::number(e),
                     cg::CsvTable::number(p), cg::CsvTable::number(flat),
@@ -167,7 +168,7 @@ void runStudy(const std::string& out, bool quiet) {
                         phong);
     }
     cg::LogLogPlot plot("A sphere's silhouette against its tessellation (256 x 256 pixels)",
-                        "time per picture (ms, median of 5)",
+                        "time per picture (ms, median of 7)",
                         "silhouette error (pixels, mean along the outline)");
     plot.add("Phong shading", phongMs, err);
     plot.add("flat shading", flatMs, err);

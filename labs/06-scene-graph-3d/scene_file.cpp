@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -183,13 +184,10 @@ public:
     }
     double number(const char* what) {
         const std::string w = word(what);
-        std::size_t used = 0;
-        double x = 0;
-        try {
-            x = std::stod(w, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
+        // strtod, not stod: 1e999 is a number too big for a double (HUGE_VAL), not a word.
+        char* end = nullptr;
+        const double x = std::strtod(w.c_str(), &end);
+        const std::size_t used = std::size_t(end - w.c_str());
         if (used == 0 || used != w.size()) fail("'" + w + "' is not a number (" + what + ")");
         if (!std::isfinite(x)) fail("'" + w + "' is not a finite number (" + what + ")");
         return x;

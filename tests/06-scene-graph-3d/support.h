@@ -27,7 +27,7 @@ using namespace scene3d;
 constexpr double kTolerance = 1e-12;
 
 // The pictures the image tests compare: small, so the suite stays quick.
-constexpr int kPictureWidth = 96, kPictureHeight = 72;
+constexpr int kPictureWidth = 128, kPictureHeight = 96;
 
 inline Scene dataScene(const std::string& name) {
     return readScene(std::string(CG_LAB_DATA_DIR) + "/" + name);

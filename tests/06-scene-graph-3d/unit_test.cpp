@@ -495,6 +495,8 @@ TEST(Images, Task2_CamelStructure) {
     cg::MeshPicture style;
     style.width = kPictureWidth;
     style.height = kPictureHeight;
+    style.edges = false; // edges of a few pixels decide on a hair; the placement is what counts
+    style.background = glm::vec3(kBackground);
     cg::testing::expectMatchesReference("structure", cg::renderMesh(all, s.camera, style),
                                         "the parts are not where the scene graph puts them: "
                                         "check Unit.Task1_* and Unit.Task2_* (§6.6)");

@@ -11,9 +11,9 @@ namespace {
 // the joints turn with everything beyond them (§6.6.2).
 Scene robot(double shoulder, double elbow, double wrist) {
     Scene s;
-    s.camera.position = {3.5, 3.0, 5.0};
-    s.camera.target = {0.3, 1.2, 0.0};
-    s.camera.verticalFovDegrees = 40;
+    s.camera.position = {3.0, 2.9, 4.4};
+    s.camera.target = {0.4, 1.7, 0.0};
+    s.camera.verticalFovDegrees = 45;
     s.camera.zNear = 0.01;
     s.lighting.ambient = Colour(0.15);
     s.lighting.directional.push_back({{-0.3, -1.0, -0.6}, {0.8, 0.8, 0.75}});
