@@ -52,8 +52,9 @@ TEST(Extremes, Task2_ThousandDeepChainStaysPrecise) {
         << "1000 levels down the world matrices are off by " << worstDouble
         << " (the same chain in float: " << worstFloat
         << "): compose in double, each level once, parent * local (§6.6.3)";
-    RecordProperty("double_error", std::to_string(worstDouble));
-    RecordProperty("float_error", std::to_string(worstFloat));
+    std::ostringstream both;
+    both << "double " << worstDouble << ", float " << worstFloat;
+    RecordProperty("largest_error", both.str());
 }
 
 // Guards against: a reused component copied when the graph is flattened the first time, so an
