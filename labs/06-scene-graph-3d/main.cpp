@@ -72,7 +72,8 @@ cg::Image structurePicture(const Scene& scene, int width, int height) {
         const int first = int(all.positions.size());
         for (const glm::dvec3& p : m.positions)
             all.positions.push_back(glm::dvec3(inst.world * glm::dvec4(p, 1.0)));
-        for (const glm::ivec3& t : m.triangles) all.triangles.push_back(t + first);
+        for (const glm::ivec3& t : m.triangles)
+            all.triangles.push_back(t + first);
     }
     cg::MeshPicture style;
     style.width = width;

@@ -52,7 +52,8 @@ cg::Image render(const Scene& scene, const WorldMesh& world, const RenderOptions
     cg::Image image(o.width, o.height, 3);
     if (world.mesh.triangles.empty()) { // nothing to see: the background
         for (int y = 0; y < o.height; ++y)
-            for (int x = 0; x < o.width; ++x) image.setRgb(x, y, glm::vec3(kBackground));
+            for (int x = 0; x < o.width; ++x)
+                image.setRgb(x, y, glm::vec3(kBackground));
         return image;
     }
     const std::vector<cg::MeshHit> hits = cg::meshHits(world.mesh, scene.camera, o.width, o.height);
@@ -73,8 +74,7 @@ cg::Image render(const Scene& scene, const WorldMesh& world, const RenderOptions
                     }
                     s.material = scene.materials[size_t(world.material[size_t(hit.triangle)])];
                     if (s.material.texture >= 0)
-                        s.material.diffuse *=
-                            texel(scene.textures[size_t(s.material.texture)], uv);
+                        s.material.diffuse *= texel(scene.textures[size_t(s.material.texture)], uv);
                     s.eye = scene.camera.position;
                     c = glm::clamp(shade(o.shading, s, scene.lighting), Colour(0.0), Colour(1.0));
                     if (!std::isfinite(c.x + c.y + c.z)) c = Colour(1.0, 0.0, 1.0); // NaN: magenta
@@ -122,10 +122,9 @@ void runStudy(const std::string& out, bool quiet) {
     const std::vector<int> levels = {6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192};
     // The exact sphere's silhouette seen from distance 4: a circle of angular radius
     // asin(1 / 4), so of radius tan(asin(1 / 4)) / tan(16 degrees) of half the picture.
-    const double radiusPx =
-        std::tan(std::asin(0.25)) / std::tan(glm::radians(16.0)) * 0.5 * kSize;
-    cg::CsvTable csv({"slices", "triangles", "silhouette_error_px", "predicted_px", "flat_ms",
-                      "phong_ms"});
+    const double radiusPx = std::tan(std::asin(0.25)) / std::tan(glm::radians(16.0)) * 0.5 * kSize;
+    cg::CsvTable csv(
+        {"slices", "triangles", "silhouette_error_px", "predicted_px", "flat_ms", "phong_ms"});
     std::vector<double> err, predicted, flatMs, phongMs, triangles;
     if (!quiet)
         std::printf("\n%6s %9s %14s %12s %9s %9s\n", "slices", "triangles", "silhouette px",

@@ -119,12 +119,12 @@ Mesh boxMesh(bool smooth) {
             m.positions.push_back(p);
             m.uvs.emplace_back(0.5 * (p.x + 1), 0.5 * (p.y + 1));
         }
-        for (const auto& f : std::vector<glm::ivec4>{{0, 4, 6, 2},   // -x
-                                                     {1, 3, 7, 5},   // +x
-                                                     {0, 1, 5, 4},   // -y
-                                                     {2, 6, 7, 3},   // +y
-                                                     {0, 2, 3, 1},   // -z
-                                                     {4, 5, 7, 6}})  // +z
+        for (const auto& f : std::vector<glm::ivec4>{{0, 4, 6, 2},  // -x
+                                                     {1, 3, 7, 5},  // +x
+                                                     {0, 1, 5, 4},  // -y
+                                                     {2, 6, 7, 3},  // +y
+                                                     {0, 2, 3, 1},  // -z
+                                                     {4, 5, 7, 6}}) // +z
             quad(m, f[0], f[1], f[2], f[3]);
         return m;
     }
@@ -137,8 +137,8 @@ Mesh boxMesh(bool smooth) {
             v[(axis + 2) % 3] = 1;
             if (side < 0) std::swap(u, v); // keep u x v = n: counter-clockwise from outside
             const int first = int(m.positions.size());
-            for (const glm::dvec2 c : {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1),
-                                       glm::dvec2(0, 1)}) {
+            for (const glm::dvec2 c :
+                 {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)}) {
                 m.positions.push_back(n + (2 * c.x - 1) * u + (2 * c.y - 1) * v);
                 m.uvs.push_back(c);
             }
@@ -175,7 +175,9 @@ public:
     Line(const std::string& path, int number, std::vector<std::string> words)
         : path_(path), number_(number), words_(std::move(words)) {}
 
-    [[noreturn]] void fail(const std::string& why) const { throw cg::InputError(path_, number_, why); }
+    [[noreturn]] void fail(const std::string& why) const {
+        throw cg::InputError(path_, number_, why);
+    }
     const std::string& keyword() const { return words_[0]; }
     bool more() const { return next_ < words_.size(); }
     std::string word(const char* what) {
@@ -195,8 +197,8 @@ public:
     int integer(const char* what, int lo, int hi) {
         const double x = number(what);
         if (x != std::floor(x) || x < lo || x > hi)
-            fail(std::string(what) + " must be a whole number from " + std::to_string(lo) +
-                 " to " + std::to_string(hi));
+            fail(std::string(what) + " must be a whole number from " + std::to_string(lo) + " to " +
+                 std::to_string(hi));
         return int(x);
     }
     glm::dvec3 vec3(const char* what) {
@@ -226,7 +228,8 @@ struct Names {
     const char* kind;
     int define(Line& l, int next) {
         const std::string name = l.word("a name");
-        if (!index.emplace(name, next).second) l.fail(std::string(kind) + " '" + name + "' is defined twice");
+        if (!index.emplace(name, next).second)
+            l.fail(std::string(kind) + " '" + name + "' is defined twice");
         return next;
     }
     int find(Line& l) {
@@ -287,7 +290,8 @@ Scene readScene(const std::string& path) {
         if (const auto hash = text.find('#'); hash != std::string::npos) text.erase(hash);
         std::istringstream words(text);
         std::vector<std::string> w;
-        for (std::string word; words >> word;) w.push_back(word);
+        for (std::string word; words >> word;)
+            w.push_back(word);
         if (w.empty()) continue;
         Line l(path, number, w);
         const std::string& k = l.keyword();
@@ -314,7 +318,8 @@ Scene readScene(const std::string& path) {
         } else if (k == "directional") {
             DirectionalLight d;
             d.direction = l.vec3("directional DX DY DZ");
-            if (d.direction == glm::dvec3(0.0)) l.fail("directional: the direction is the zero vector");
+            if (d.direction == glm::dvec3(0.0))
+                l.fail("directional: the direction is the zero vector");
             d.colour = l.colour("directional R G B");
             s.lighting.directional.push_back(d);
         } else if (k == "point") {
@@ -398,8 +403,8 @@ Scene readScene(const std::string& path) {
             p.transform = transformWords(l);
             s.graph.components[size_t(open)].parts.push_back(p);
             if (instanceCount(s.graph, open) > kMaxInstances)
-                l.fail("component '" + s.graph.components[size_t(open)].name + "' draws more than " +
-                       std::to_string(kMaxInstances) + " meshes");
+                l.fail("component '" + s.graph.components[size_t(open)].name +
+                       "' draws more than " + std::to_string(kMaxInstances) + " meshes");
         } else if (k == "end") {
             if (s.graph.components[size_t(open)].parts.empty())
                 l.fail("component '" + s.graph.components[size_t(open)].name + "' has no parts");
@@ -414,9 +419,8 @@ Scene readScene(const std::string& path) {
         l.done();
     }
     if (open >= 0)
-        throw cg::InputError(path, openLine,
-                             "component '" + s.graph.components[size_t(open)].name +
-                                 "' has no end");
+        throw cg::InputError(
+            path, openLine, "component '" + s.graph.components[size_t(open)].name + "' has no end");
     if (!camera) throw cg::InputError(path + ": no camera");
     if (!drawn) throw cg::InputError(path + ": nothing to draw (no draw statement)");
     return s;

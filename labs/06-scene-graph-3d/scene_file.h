@@ -50,10 +50,10 @@ struct Scene {
 };
 
 // The limits a scene file is held to (beyond them: an error naming the line).
-constexpr int kMaxSlices = 512;          // sphere and cylinder slices (at least 3)
-constexpr int kMaxStacks = 256;          // sphere stacks (at least 2)
-constexpr int kMaxTextureSize = 256;     // texture N
-constexpr long kMaxInstances = 100000;   // meshes the root draws, counting every reuse
+constexpr int kMaxSlices = 512;        // sphere and cylinder slices (at least 3)
+constexpr int kMaxStacks = 256;        // sphere stacks (at least 2)
+constexpr int kMaxTextureSize = 256;   // texture N
+constexpr long kMaxInstances = 100000; // meshes the root draws, counting every reuse
 
 Scene readScene(const std::string& path);
 

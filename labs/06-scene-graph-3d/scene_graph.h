@@ -137,7 +137,8 @@ glm::dmat4 localMatrix(const Transform& transform);
 // Task 06.2 (§6.6.2-6.6.4): every mesh the graph draws, depth first in the order the parts are
 // listed, with its world matrix: the product of the matrices from `rootWorld` down to the part
 // (the parent's on the left). A component used three times gives its meshes three times.
-std::vector<Instance> flatten(const SceneGraph& graph, const glm::dmat4& rootWorld = glm::dmat4(1.0));
+std::vector<Instance> flatten(const SceneGraph& graph,
+                              const glm::dmat4& rootWorld = glm::dmat4(1.0));
 
 // Task 06.3 (§10.12): the matrix that carries normals along with `world`: the cofactor matrix
 // of world's upper-left 3 x 3 block M (det(M) times the inverse transpose of M, where that
@@ -170,7 +171,8 @@ std::vector<glm::dvec3> vertexNormals(const std::vector<glm::dvec3>& positions,
 Colour reflectance(const Material& material, const Lighting& lighting, const glm::dvec3& point,
                    const glm::dvec3& normal, const glm::dvec3& eye);
 
-// Task 06.6 (§6.3.1; Phong: §33.5): the colour of one pixel of a triangle, shaded the way `shading` says.
+// Task 06.6 (§6.3.1; Phong: §33.5): the colour of one pixel of a triangle, shaded the way `shading`
+// says.
 Colour shade(Shading shading, const SurfaceSample& sample, const Lighting& lighting);
 
 // Task 06.7 (§6.4.1-6.4.2): the texel that (u, v) lands in (nearest, no filtering), stretched

@@ -24,10 +24,10 @@ namespace scene3d {
 // glm::rotate and glm::translate build each (the angle in radians).
 glm::dmat4 localMatrix(const Transform& transform) {
     const glm::dmat4 t = glm::translate(glm::dmat4(1.0), transform.translate);
-    const glm::dmat4 r = transform.angleDegrees == 0.0
-                             ? glm::dmat4(1.0)
-                             : glm::rotate(glm::dmat4(1.0), glm::radians(transform.angleDegrees),
-                                           transform.axis);
+    const glm::dmat4 r =
+        transform.angleDegrees == 0.0
+            ? glm::dmat4(1.0)
+            : glm::rotate(glm::dmat4(1.0), glm::radians(transform.angleDegrees), transform.axis);
     const glm::dmat4 s = glm::scale(glm::dmat4(1.0), transform.scale);
     return t * r * s;
 }
@@ -79,7 +79,8 @@ std::vector<glm::dvec3> vertexNormals(const std::vector<glm::dvec3>& positions,
         const glm::dvec3 p0 = positions[size_t(t[0])], p1 = positions[size_t(t[1])],
                          p2 = positions[size_t(t[2])];
         const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0); // its length is twice the area
-        for (int k = 0; k < 3; ++k) sum[size_t(t[k])] += n;
+        for (int k = 0; k < 3; ++k)
+            sum[size_t(t[k])] += n;
     }
     for (glm::dvec3& n : sum) {
         const double length = glm::length(n);
@@ -132,8 +133,8 @@ Colour shade(Shading shading, const SurfaceSample& sample, const Lighting& light
     case Shading::Gouraud: {
         Colour sum(0.0);
         for (size_t k = 0; k < 3; ++k)
-            sum += w[k] * reflectance(sample.material, lighting, c[k].position, c[k].normal,
-                                      sample.eye);
+            sum += w[k] *
+                   reflectance(sample.material, lighting, c[k].position, c[k].normal, sample.eye);
         return sum;
     }
     case Shading::Phong: {

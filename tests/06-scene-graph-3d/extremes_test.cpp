@@ -23,9 +23,9 @@ TEST(Extremes, Task2_ThousandDeepChainStaysPrecise) {
     SceneGraph g;
     g.components.push_back({"c0", {meshPart(0)}});
     for (int k = 1; k <= kDepth; ++k)
-        g.components.push_back({"c" + std::to_string(k),
-                                {meshPart(0), usePart(k - 1, place({1, 1, 1}, {0, 0, 1}, theta,
-                                                                   {1, 0, 0}))}});
+        g.components.push_back(
+            {"c" + std::to_string(k),
+             {meshPart(0), usePart(k - 1, place({1, 1, 1}, {0, 0, 1}, theta, {1, 0, 0}))}});
     g.root = kDepth;
     const std::vector<Instance> got = flatten(g);
     ASSERT_EQ(got.size(), size_t(kDepth + 1));
@@ -40,11 +40,13 @@ TEST(Extremes, Task2_ThousandDeepChainStaysPrecise) {
         const C exact = (1.0L - power) / (1.0L - turn);
         const glm::dvec3 origin(got[size_t(k)].world * glm::dvec4(0, 0, 0, 1));
         const glm::dvec3 axisX(got[size_t(k)].world * glm::dvec4(1, 0, 0, 0));
-        const double e = std::max(std::hypot(origin.x - double(exact.real()), origin.y - double(exact.imag())),
-                                  std::hypot(axisX.x - double(power.real()), axisX.y - double(power.imag())));
+        const double e =
+            std::max(std::hypot(origin.x - double(exact.real()), origin.y - double(exact.imag())),
+                     std::hypot(axisX.x - double(power.real()), axisX.y - double(power.imag())));
         worstDouble = std::max(worstDouble, e);
         const glm::vec4 f = inFloat * glm::vec4(0, 0, 0, 1);
-        worstFloat = std::max(worstFloat, double(std::hypot(f.x - exact.real(), f.y - exact.imag())));
+        worstFloat =
+            std::max(worstFloat, double(std::hypot(f.x - exact.real(), f.y - exact.imag())));
         inFloat = inFloat * stepFloat;
         power *= turn;
     }
@@ -112,7 +114,8 @@ TEST(Extremes, Task6_ZeroScalePartDrawsNoNaN) {
         const cg::Image img = picture(s, how, 64, 48);
         int bad = 0;
         for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x) bad += img.rgb(x, y) == glm::vec3(1, 0, 1);
+            for (int x = 0; x < img.width; ++x)
+                bad += img.rgb(x, y) == glm::vec3(1, 0, 1);
         EXPECT_EQ(bad, 0) << bad << " NaN pixels (magenta) with zero-scaled parts";
     }
 }
@@ -136,9 +139,11 @@ TEST(Extremes, Task3_MirrorKeepsNormalsOutward) {
     const Mesh box = boxMesh(false);
     for (const glm::ivec3& t : box.triangles) {
         glm::dvec3 q[3];
-        for (int k = 0; k < 3; ++k) q[k] = glm::dvec3(mirror * glm::dvec4(box.positions[size_t(t[k])], 1));
-        const glm::dvec3 before = glm::normalize(glm::cross(box.positions[size_t(t[1])] - box.positions[size_t(t[0])],
-                                                            box.positions[size_t(t[2])] - box.positions[size_t(t[0])]));
+        for (int k = 0; k < 3; ++k)
+            q[k] = glm::dvec3(mirror * glm::dvec4(box.positions[size_t(t[k])], 1));
+        const glm::dvec3 before =
+            glm::normalize(glm::cross(box.positions[size_t(t[1])] - box.positions[size_t(t[0])],
+                                      box.positions[size_t(t[2])] - box.positions[size_t(t[0])]));
         const glm::dvec3 carried = transformNormal(normalMatrix(mirror), before);
         const glm::dvec3 wound = glm::normalize(glm::cross(q[1] - q[0], q[2] - q[0]));
         EXPECT_TRUE(near(carried, wound, 1e-12))
@@ -207,8 +212,8 @@ TEST(BadInput, Task2_NoRootDrawsNothing) {
 // Guards against: a part's axis of zero length turning to NaN when it is not turned at all.
 TEST(BadInput, Task1_ZeroAngleIgnoresTheAxis) {
     const glm::dmat4 m = localMatrix(place({2, 2, 2}, {0, 0, 0}, 0, {1, 2, 3}));
-    EXPECT_LE(maxDifference(m, glm::scale(glm::translate(glm::dmat4(1.0), {1.0, 2.0, 3.0}),
-                                          {2.0, 2.0, 2.0})),
+    EXPECT_LE(maxDifference(
+                  m, glm::scale(glm::translate(glm::dmat4(1.0), {1.0, 2.0, 3.0}), {2.0, 2.0, 2.0})),
               1e-15)
         << "an angle of 0 is no rotation whatever the axis (a zero axis normalized is NaN)";
 }

@@ -46,7 +46,8 @@ inline cg::Image picture(const Scene& scene, Shading shading, int width = kPictu
 inline double maxDifference(const glm::dmat4& a, const glm::dmat4& b) {
     double worst = 0;
     for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+        for (int r = 0; r < 4; ++r)
+            worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
     return worst;
 }
 

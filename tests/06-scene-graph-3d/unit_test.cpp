@@ -48,10 +48,13 @@ TEST(Unit, Task1_AxisNeedNotBeUnit) {
 // Three levels whose transforms do not commute: a base, an arm on it, a hand on the arm.
 SceneGraph arm() {
     SceneGraph g;
-    g.components.push_back({"hand", {meshPart(2, place({0.5, 0.5, 0.5}, {1, 0, 0}, 90, {0, 1, 0}))}});
-    g.components.push_back({"arm", {meshPart(1, place({1, 2, 1}, {0, 1, 0}, 0, {0, 1, 0})),
-                                    usePart(0, place({1, 1, 1}, {0, 0, 1}, -30, {0, 2, 0}))}});
-    g.components.push_back({"base", {meshPart(0), usePart(1, place({2, 1, 1}, {0, 1, 0}, 45, {3, 0, 0}))}});
+    g.components.push_back(
+        {"hand", {meshPart(2, place({0.5, 0.5, 0.5}, {1, 0, 0}, 90, {0, 1, 0}))}});
+    g.components.push_back({"arm",
+                            {meshPart(1, place({1, 2, 1}, {0, 1, 0}, 0, {0, 1, 0})),
+                             usePart(0, place({1, 1, 1}, {0, 0, 1}, -30, {0, 2, 0}))}});
+    g.components.push_back(
+        {"base", {meshPart(0), usePart(1, place({2, 1, 1}, {0, 1, 0}, 45, {3, 0, 0}))}});
     g.root = 2;
     return g;
 }
@@ -78,8 +81,8 @@ TEST(Unit, Task2_WorldIsParentTimesLocal) {
 }
 
 TEST(Unit, Task2_RootWorldComesFirst) {
-    const glm::dmat4 root = glm::rotate(glm::translate(glm::dmat4(1.0), {0, 0, -4.0}), 0.3,
-                                        glm::dvec3(1, 0, 0));
+    const glm::dmat4 root =
+        glm::rotate(glm::translate(glm::dmat4(1.0), {0, 0, -4.0}), 0.3, glm::dvec3(1, 0, 0));
     const std::vector<Instance> plain = flatten(arm()), moved = flatten(arm(), root);
     ASSERT_EQ(plain.size(), moved.size());
     for (size_t i = 0; i < plain.size(); ++i)
@@ -92,8 +95,8 @@ TEST(Unit, Task2_ReusedComponentAppearsEachTime) {
     SceneGraph g;
     g.components.push_back({"leg", {meshPart(7, place({0.1, 1, 0.1}, {0, 1, 0}, 0, {0, -1, 0}))}});
     Component table{"table", {meshPart(3)}};
-    for (glm::dvec3 corner : {glm::dvec3(1, 2, 1), glm::dvec3(-1, 2, 1), glm::dvec3(-1, 2, -1),
-                              glm::dvec3(1, 2, -1)})
+    for (glm::dvec3 corner :
+         {glm::dvec3(1, 2, 1), glm::dvec3(-1, 2, 1), glm::dvec3(-1, 2, -1), glm::dvec3(1, 2, -1)})
         table.parts.push_back(usePart(0, place({1, 1, 1}, {0, 1, 0}, 0, corner)));
     g.components.push_back(table);
     g.root = 1;
@@ -177,8 +180,8 @@ TEST(Unit, Task3_TranslationLeavesNormalsAlone) {
     const glm::dmat4 w = glm::translate(glm::dmat4(1.0), {5.0, -7.0, 100.0});
     EXPECT_TRUE(near(transformNormal(normalMatrix(w), {0, 0, 1}), {0, 0, 1}))
         << "a normal is a direction: only the upper-left 3 x 3 block carries it";
-    const glm::dvec3 n = transformNormal(normalMatrix(glm::scale(glm::dmat4(1.0), {3.0, 3.0, 3.0})),
-                                         {0.6, 0.8, 0});
+    const glm::dvec3 n =
+        transformNormal(normalMatrix(glm::scale(glm::dmat4(1.0), {3.0, 3.0, 3.0})), {0.6, 0.8, 0});
     EXPECT_NEAR(glm::length(n), 1.0, 1e-14) << "transformNormal must return a unit normal";
 }
 
@@ -247,7 +250,8 @@ TEST(Unit, Task4_FacetedMeshGetsFaceNormals) {
     for (const glm::ivec3& t : box.triangles)
         for (int k = 0; k < 3; ++k) {
             const glm::dvec3 p = box.positions[size_t(t[0])];
-            const glm::dvec3 f = faceNormal(p, box.positions[size_t(t[1])], box.positions[size_t(t[2])]);
+            const glm::dvec3 f =
+                faceNormal(p, box.positions[size_t(t[1])], box.positions[size_t(t[2])]);
             EXPECT_TRUE(near(n[size_t(t[k])], f, 1e-12))
                 << "a vertex of one face only: its normal is the face's (§6.3.2)";
         }
@@ -311,7 +315,8 @@ TEST(Unit, Task5_SpecularAboutTheMirrorDirection) {
     const Colour off = reflectance(m, l, {0, 0, 0}, {0, 0, 1}, {std::cos(a), 0, std::sin(a)});
     EXPECT_TRUE(near(off, m.specular * std::pow(std::cos(glm::radians(30.0)), 8), 1e-14))
         << "30 degrees from the mirror direction the highlight is specular * cos^power(30): got "
-        << str(off) << "; l itself, -r or the half vector in place of r move the highlight (§6.5.3)";
+        << str(off)
+        << "; l itself, -r or the half vector in place of r move the highlight (§6.5.3)";
     const Colour atLight = reflectance(m, l, {0, 0, 0}, {0, 0, 1}, {2, 0, 2});
     EXPECT_TRUE(near(atLight, Colour(0.0), 1e-14))
         << "an eye beside the light sees no highlight (r . v = 0): wrong reflection vector";
@@ -375,12 +380,13 @@ Lighting fromAbove() {
 
 TEST(Unit, Task6_FlatIsOneColourPerTriangle) {
     const SurfaceSample s = leaningTriangle({0.2, 0.3, 0.5});
-    const auto& c = s.corners;
-    const glm::dvec3 centroid = (c[0].position + c[1].position + c[2].position) / 3.0;
-    const glm::dvec3 n = glm::normalize(
-        glm::cross(c[1].position - c[0].position, c[2].position - c[0].position));
+    const glm::dvec3 a = s.corners[0].position, b = s.corners[1].position,
+                     d = s.corners[2].position;
+    const glm::dvec3 centroid = (a + b + d) / 3.0;
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, d - a));
     const Colour want = expectedReflectance(s.material, fromAbove(), centroid, n, s.eye);
-    for (std::array<double, 3> w : {std::array<double, 3>{0.2, 0.3, 0.5}, {1, 0, 0}, {0, 0.5, 0.5}}) {
+    for (std::array<double, 3> w :
+         {std::array<double, 3>{0.2, 0.3, 0.5}, {1, 0, 0}, {0, 0.5, 0.5}}) {
         const Colour got = shade(Shading::Flat, leaningTriangle(w), fromAbove());
         EXPECT_TRUE(near(got, want, 1e-14))
             << "flat shading is the model once per triangle, at its centroid with its face normal "
@@ -402,10 +408,10 @@ TEST(Unit, Task6_GouraudBlendsTheCornerColours) {
         << "Gouraud shading lights the three corners with their own normals and blends the "
            "colours by the weights: got "
         << str(got) << ", want " << str(want) << " (§6.3.1)";
-    EXPECT_TRUE(near(shade(Shading::Gouraud, leaningTriangle({0, 1, 0}), l),
-                     expectedReflectance(s.material, l, s.corners[1].position, s.corners[1].normal,
-                                         s.eye),
-                     1e-14))
+    EXPECT_TRUE(
+        near(shade(Shading::Gouraud, leaningTriangle({0, 1, 0}), l),
+             expectedReflectance(s.material, l, s.corners[1].position, s.corners[1].normal, s.eye),
+             1e-14))
         << "at a corner, Gouraud shading is the model at that corner";
 }
 
@@ -446,7 +452,8 @@ Texture numbered(TextureMode mode, double tiles = 1) {
     t.width = 4;
     t.height = 3;
     for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 4; ++i) t.texels.push_back({i / 10.0, j / 10.0, 0.0});
+        for (int i = 0; i < 4; ++i)
+            t.texels.push_back({i / 10.0, j / 10.0, 0.0});
     t.mode = mode;
     t.tiles = tiles;
     return t;
@@ -489,8 +496,10 @@ TEST(Images, Task2_CamelStructure) {
     for (const Instance& i : flatten(s.graph)) {
         const Mesh& m = s.meshes[size_t(i.mesh)];
         const int base = int(all.positions.size());
-        for (const glm::dvec3& p : m.positions) all.positions.push_back(glm::dvec3(i.world * glm::dvec4(p, 1)));
-        for (const glm::ivec3& t : m.triangles) all.triangles.push_back(t + base);
+        for (const glm::dvec3& p : m.positions)
+            all.positions.push_back(glm::dvec3(i.world * glm::dvec4(p, 1)));
+        for (const glm::ivec3& t : m.triangles)
+            all.triangles.push_back(t + base);
     }
     cg::MeshPicture style;
     style.width = kPictureWidth;

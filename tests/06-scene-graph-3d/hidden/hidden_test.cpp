@@ -54,11 +54,11 @@ TEST(Hidden, Task2_RobotArmJoints) {
     const std::vector<Instance> got = flatten(s.graph);
     ASSERT_EQ(got.size(), 1u + 3u * 2u + 1u);
     // The hand's world matrix, as GLM's product from the root down.
-    glm::dmat4 w = glmLocal(place({1, 1, 1}, {0, 0, 1}, 0, {0, 0.2, 0}));     // robot -> link3
-    w = w * glmLocal(place({1, 1, 1}, {0, 0, 1}, -30, {0, 1, 0}));           // link3 -> link2
-    w = w * glmLocal(place({1, 1, 1}, {0, 0, 1}, 50, {0, 1, 0}));            // link2 -> link1
-    w = w * glmLocal(place({1, 1, 1}, {0, 1, 0}, 70, {0, 1, 0}));            // link1 -> hand
-    w = w * glmLocal(place({0.15, 0.1, 0.25}, {0, 1, 0}, 0, {0, 0.1, 0}));  // the hand's box
+    glm::dmat4 w = glmLocal(place({1, 1, 1}, {0, 0, 1}, 0, {0, 0.2, 0}));  // robot -> link3
+    w = w * glmLocal(place({1, 1, 1}, {0, 0, 1}, -30, {0, 1, 0}));         // link3 -> link2
+    w = w * glmLocal(place({1, 1, 1}, {0, 0, 1}, 50, {0, 1, 0}));          // link2 -> link1
+    w = w * glmLocal(place({1, 1, 1}, {0, 1, 0}, 70, {0, 1, 0}));          // link1 -> hand
+    w = w * glmLocal(place({0.15, 0.1, 0.25}, {0, 1, 0}, 0, {0, 0.1, 0})); // the hand's box
     EXPECT_EQ(got.back().mesh, 2);
     EXPECT_LE(maxDifference(got.back().world, w), 1e-12)
         << "the hand is not where the joints put it: world = parent * local, root first (§6.6.3)";
@@ -71,17 +71,15 @@ TEST(Hidden, Task2_RobotArmJoints) {
 }
 
 TEST(Hidden, Task6_RobotPhong) {
-    cg::testing::expectMatchesReferenceIn(CG_LAB_HIDDEN_REF_DIR, "robot_phong",
-                                          picture(robot(-30, 50, 70), Shading::Phong),
-                                          "the robot arm differs: check the Unit tests first",
-                                          cg::testing::labThresholds());
+    cg::testing::expectMatchesReferenceIn(
+        CG_LAB_HIDDEN_REF_DIR, "robot_phong", picture(robot(-30, 50, 70), Shading::Phong),
+        "the robot arm differs: check the Unit tests first", cg::testing::labThresholds());
 }
 
 TEST(Hidden, Task6_RobotGouraud) {
-    cg::testing::expectMatchesReferenceIn(CG_LAB_HIDDEN_REF_DIR, "robot_gouraud",
-                                          picture(robot(20, -60, 10), Shading::Gouraud),
-                                          "the robot arm differs: check the Unit tests first",
-                                          cg::testing::labThresholds());
+    cg::testing::expectMatchesReferenceIn(
+        CG_LAB_HIDDEN_REF_DIR, "robot_gouraud", picture(robot(20, -60, 10), Shading::Gouraud),
+        "the robot arm differs: check the Unit tests first", cg::testing::labThresholds());
 }
 
 } // namespace
