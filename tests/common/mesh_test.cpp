@@ -155,7 +155,8 @@ TEST(Mesh, HitsGiveTheTriangleAndItsBarycentricsAtEveryPixel) {
             ++covered;
             const glm::ivec3 t = m.triangles[size_t(h.triangle)];
             const glm::dvec3 p = (1 - h.b1 - h.b2) * m.positions[size_t(t[0])] +
-                                 h.b1 * m.positions[size_t(t[1])] + h.b2 * m.positions[size_t(t[2])];
+                                 h.b1 * m.positions[size_t(t[1])] +
+                                 h.b2 * m.positions[size_t(t[2])];
             const glm::dvec3 expected(2 * ((x + 0.5) / 32 - 1), 2 * (1 - (y + 0.5) / 32), 0);
             EXPECT_NEAR(glm::distance(p, expected), 0.0, 1e-5) << x << ", " << y;
             EXPECT_NEAR(glm::distance(h.origin + h.t * h.direction, expected), 0.0, 1e-5);

@@ -1,7 +1,8 @@
 // An indexed triangle mesh and a picture of it: the mesh layer the modelling labs share (23
-// subdivision and 24 implicits; 08, 09, 25 and 34 build on it). A lab's own surface type (a
-// quad mesh, a half-edge structure) is the lab's; it hands a TriMesh here to be drawn, measured
-// or written out for another viewer.
+// subdivision and 24 implicits; 08, 09, 25 and 34 build on it), and what each pixel sees of a
+// mesh, for a lab that shades it its own way (06). A lab's own surface type (a quad mesh, a
+// half-edge structure) is the lab's; it hands a TriMesh here to be drawn, measured or written
+// out for another viewer.
 // Library cg_mesh (links Embree through cg_raytrace): cg_add_lab(... LIBS cg_mesh).
 #pragma once
 #include "cg/camera.h"
