@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
@@ -89,43 +90,69 @@ Camera frameMesh(const TriMesh& mesh, const glm::dvec3& direction, double vertic
     return camera;
 }
 
-Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style) {
-    const std::string problem = meshProblem(mesh);
-    if (!problem.empty()) throw InputError("renderMesh: " + problem);
-    if (style.width < 1 || style.height < 1)
-        throw InputError("renderMesh: the picture must be at least 1 x 1 pixels");
-    if (const char* why = cameraProblem(camera); why && *why)
-        throw InputError(std::string("renderMesh: ") + why);
+namespace {
 
+// The mesh as the ray tracer's scene, and the ray through each pixel's centre: what renderMesh
+// and meshHits share, so that both see exactly the same triangle at every pixel.
+struct MeshRays {
     Scene scene;
-    scene.camera = camera;
-    scene.triangles.reserve(mesh.triangles.size());
-    for (const glm::ivec3& t : mesh.triangles) {
-        Triangle tri;
-        for (int k = 0; k < 3; ++k) tri.p[k] = mesh.positions[size_t(t[k])];
-        const glm::dvec3 n = glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
-        const double len = glm::length(n);
-        for (int k = 0; k < 3; ++k) tri.n[k] = len > 0 ? n / len : glm::dvec3(0.0, 0.0, 1.0);
-        scene.triangles.push_back(tri);
-    }
-    const RayScene rays(scene);
+    std::unique_ptr<RayScene> rays;
+    Camera camera;
+    int w, h;
+    glm::dvec3 forward; // the view direction
+    bool ortho;
+    double window;
 
+    MeshRays(const TriMesh& mesh, const Camera& cam, int width, int height, const char* who)
+        : camera(cam), w(width), h(height) {
+        const std::string problem = meshProblem(mesh);
+        if (!problem.empty()) throw InputError(std::string(who) + ": " + problem);
+        if (width < 1 || height < 1)
+            throw InputError(std::string(who) + ": the picture must be at least 1 x 1 pixels");
+        if (const char* why = cameraProblem(cam); why && *why)
+            throw InputError(std::string(who) + ": " + why);
+        scene.camera = cam;
+        scene.triangles.reserve(mesh.triangles.size());
+        for (const glm::ivec3& t : mesh.triangles) {
+            Triangle tri;
+            for (int k = 0; k < 3; ++k) tri.p[k] = mesh.positions[size_t(t[k])];
+            const glm::dvec3 n = glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
+            const double len = glm::length(n);
+            for (int k = 0; k < 3; ++k) tri.n[k] = len > 0 ? n / len : glm::dvec3(0.0, 0.0, 1.0);
+            scene.triangles.push_back(tri);
+        }
+        rays = std::make_unique<RayScene>(scene);
+        forward = -glm::dvec3(cam.cameraToWorld()[2]);
+        ortho = cam.projection == Camera::Projection::Orthographic;
+        window = cam.viewWindowHeight();
+    }
+
+    // The ray through the centre of pixel (x, y) (cg::eyeRayThrough); a perspective ray is
+    // scaled to unit depth, so that its t is the depth along the view direction (and zNear
+    // clips at the plane): dir is not unit.
+    void eyeRay(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const {
+        const EyeRay ray = eyeRayThrough(camera, w, h, x + 0.5, y + 0.5);
+        origin = ray.origin;
+        dir = ortho ? ray.direction : ray.direction / glm::dot(ray.direction, forward);
+    }
+};
+
+} // namespace
+
+Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style) {
+    const MeshRays view(mesh, camera, style.width, style.height, "renderMesh");
+    const Scene& scene = view.scene;
     const int w = style.width, h = style.height;
-    const bool ortho = camera.projection == Camera::Projection::Orthographic;
-    const double window = camera.viewWindowHeight();
-    const glm::dvec3 forward = -glm::dvec3(camera.cameraToWorld()[2]); // the view direction
+    const bool ortho = view.ortho;
+    const double window = view.window;
     Image image(w, h, 3);
     parallelTiles(w, h, 16, [&](const Tile& tile) {
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
-                // Through the pixel centre; a perspective ray is scaled to unit depth, so that
-                // its t is the depth along the view direction (and zNear clips at the plane).
-                const EyeRay ray = eyeRayThrough(camera, w, h, x + 0.5, y + 0.5);
-                const glm::dvec3 origin = ray.origin;
-                const glm::dvec3 dir =
-                    ortho ? ray.direction : ray.direction / glm::dot(ray.direction, forward);
+                glm::dvec3 origin, dir;
+                view.eyeRay(x, y, origin, dir);
                 glm::vec3 colour = style.background;
-                const auto hit = rays.closestHit(origin, dir, camera.zNear);
+                const auto hit = view.rays->closestHit(origin, dir, camera.zNear);
                 if (hit) {
                     const glm::dvec3 n = hit->faceNormal;
                     const glm::dvec3 unitDir = glm::normalize(dir);
@@ -159,6 +186,28 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
             }
     });
     return image;
+}
+
+std::vector<MeshHit> meshHits(const TriMesh& mesh, const Camera& camera, int width, int height) {
+    const MeshRays view(mesh, camera, width, height, "meshHits");
+    std::vector<MeshHit> hits(size_t(width) * size_t(height));
+    parallelTiles(width, height, 16, [&](const Tile& tile) {
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                MeshHit& out = hits[size_t(y) * size_t(width) + size_t(x)];
+                glm::dvec3 dir;
+                view.eyeRay(x, y, out.origin, dir);
+                const double length = glm::length(dir);
+                out.direction = dir / length;
+                if (const auto hit = view.rays->closestHit(out.origin, dir, camera.zNear)) {
+                    out.triangle = hit->triangle;
+                    out.b1 = hit->b1;
+                    out.b2 = hit->b2;
+                    out.t = hit->t * length; // along the unit direction
+                }
+            }
+    });
+    return hits;
 }
 
 void saveObj(const TriMesh& mesh, const std::string& path) {
