@@ -236,6 +236,24 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/20-texturing)
         PICTURE plane.png)
 endif()
 
+# Lab 21's tests hold the two-finger similarity against Eigen's umeyama (the least-squares
+# similarity of two point sets, exact for two points): TEST_LIBS, and the rubric refuses Eigen's
+# headers, which linking alone cannot keep out of a student file. Its rotations are held to
+# GLM's quaternion functions (glm::rotation, glm::angleAxis).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/21-manipulators)
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+    cg_add_lab(21-manipulators
+        TITLE   "Interaction techniques: two-finger similarities, the trackball, the arcball held to an axis, Unicam"
+        HEADER  manipulators.h
+        STUDENT manipulators.cpp
+        GIVEN   geometry.cpp interactor.cpp pictures.cpp
+        LIBS    cg_mesh
+        TEST_LIBS Eigen3::Eigen
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST live.png
+        PICTURE drift.png)
+endif()
+
 cg_add_lab(22-splines
     TITLE   "Spline curves: Hermite, Bezier, Catmull-Rom and its parameterizations, B-splines, subdivision"
     HEADER  splines.h

@@ -69,6 +69,20 @@ void runLiveWindow(const std::string& title, int width, int height,
             pixelUnder(io.MousePos.x, io.MousePos.y, vp, width, height, fbWidth, fbHeight, winWidth,
                        winHeight, px, py))
             input.click = glm::ivec2(px, py);
+        if (ImGui::IsMousePosValid() && !io.WantCaptureMouse &&
+            ImGui::IsMouseClicked(ImGuiMouseButton_Right) &&
+            pixelUnder(io.MousePos.x, io.MousePos.y, vp, width, height, fbWidth, fbHeight, winWidth,
+                       winHeight, px, py))
+            input.rightClick = glm::ivec2(px, py);
+        if (ImGui::IsMousePosValid() && !io.WantCaptureMouse && winWidth > 0 && winHeight > 0) {
+            // As pixelUnder counts, without the floor and the bounds.
+            const double fx = double(io.MousePos.x) * fbWidth / winWidth;
+            const double fy = double(io.MousePos.y) * fbHeight / winHeight;
+            const double top = fbHeight - (vp.y + vp.h);
+            input.pointer = glm::dvec2((fx - vp.x) / vp.w * width, (fy - top) / vp.h * height);
+            input.leftDown = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+            input.rightDown = ImGui::IsMouseDown(ImGuiMouseButton_Right);
+        }
 
         const Clock::time_point start = Clock::now();
         target.bind();
@@ -85,6 +99,34 @@ void runLiveWindow(const std::string& title, int width, int height,
         finishFrame(w, fbWidth, fbHeight, closing, settings);
         if (closing) break;
     }
+}
+
+// Through an RGBA float texture (RGB32F need not be renderable in GL 3.3) attached to a
+// framebuffer of its own, flipped to GL's bottom-up rows by the blit.
+void showImage(const Image& picture, const RenderTarget& target) {
+    std::vector<float> rgba(std::size_t(picture.width) * std::size_t(picture.height) * 4, 1.0f);
+    for (int y = 0; y < picture.height; ++y)
+        for (int x = 0; x < picture.width; ++x) {
+            const glm::vec3 c = picture.rgb(x, y);
+            float* p = &rgba[(std::size_t(y) * std::size_t(picture.width) + std::size_t(x)) * 4];
+            p[0] = c.r, p[1] = c.g, p[2] = c.b;
+        }
+    GLuint texture = 0, framebuffer = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, picture.width, picture.height, 0, GL_RGBA, GL_FLOAT,
+                 rgba.data());
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
+    const GLenum colour = GL_COLOR_ATTACHMENT0; // not the id buffer: floats cannot blit into it
+    glDrawBuffers(1, &colour);
+    glBlitFramebuffer(0, 0, picture.width, picture.height, 0, target.height(), target.width(), 0,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glDeleteFramebuffers(1, &framebuffer);
+    glDeleteTextures(1, &texture);
+    target.bind(); // its draw buffers as they were
 }
 
 } // namespace cg::gl

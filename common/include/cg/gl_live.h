@@ -17,6 +17,13 @@ namespace cg::gl {
 struct LiveInput {
     std::optional<glm::ivec2> click; // a left click on the picture this frame: pixel, row 0 top
     double seconds = 0;              // since the window opened
+    // For drags (lab 21's manipulators): where the pointer is, in the picture's pixels as a
+    // continuous position ((0, 0) its top left corner, x right, y down; beyond its edges too,
+    // so a drag may leave the picture), unless the pointer is off the window or over the
+    // overlay; and which buttons are held this frame (false over the overlay).
+    std::optional<glm::dvec2> pointer;
+    bool leftDown = false, rightDown = false;
+    std::optional<glm::ivec2> rightClick; // a right click on the picture this frame
 };
 
 // A lab inside the window, made by the setup function once the window's context is current.
@@ -40,5 +47,10 @@ struct LiveLab {
 // CG_VIEWER_SCREENSHOT=file.png, CG_VIEWER_HIDE_OVERLAY=1 (the frame is then the picture).
 void runLiveWindow(const std::string& title, int width, int height,
                    const std::function<LiveLab()>& setup);
+
+// Copies a picture (linear RGB, row 0 at the top, the target's size or not: it is stretched)
+// into a render target, for a lab that draws its frames on the CPU (cg/mesh.h's renderMesh, a
+// canvas) rather than with GL.
+void showImage(const Image& picture, const RenderTarget& target);
 
 } // namespace cg::gl
