@@ -152,7 +152,8 @@ void runStudy(const fs::path& out, bool quiet) {
     for (double share : shares)
         plot.add("arcball, circle of " + cg::CsvTable::number(share) + " r (0 drawn as 1e-16)",
                  xs, arcball[share], true);
-    plot.setLegendCorner(cg::Corner::BottomLeft);
+    plot.setYDecades({-16, 12}); // room above the trackball's lines for the legend
+    plot.setLegendCorner(cg::Corner::TopRight);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 800, 560);
     std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());

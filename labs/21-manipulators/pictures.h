@@ -26,7 +26,7 @@ void drawTrail(cg::Image& picture, const std::vector<Vec2>& trail, const glm::ve
 cg::Image strip(const std::vector<cg::Image>& panels);
 
 // The touch tool's paper: pixels per mm of its pictures, and a window pixel's point on it.
-constexpr double kPaperPixelsPerMm = 2.5;
+constexpr double kPaperPixelsPerMm = 4;
 Vec2 paperPoint(const Vec2& pixel);
 // The card's outline (mm) where the similarity puts it: a 40 x 24 mm rectangle with a
 // triangular flag on its top side, so a turn and a mirror image show.
