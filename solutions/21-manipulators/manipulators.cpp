@@ -112,11 +112,11 @@ cg::Camera unicamPan(const View& view, const Vec3& grabbed, const Vec2& from, co
     project(view, grabbed, &depth);
     if (!(depth > 0))
         throw cg::InputError("unicamPan: the grabbed point is not in front of the camera");
-    Vec3 right, up, forward;
-    cameraFrame(view.camera, right, up, forward);
-    const double perPixel = view.camera.viewWindowHeight() * depth / view.height;
+    Vec3 side, rise, ahead; // the camera's right, up and forward
+    cameraFrame(view.camera, side, rise, ahead);
+    const double pixel = depth * view.camera.viewWindowHeight() / view.height; // world units
     const Vec2 d = to - from;
-    const Vec3 move = perPixel * (d.x * right - d.y * up); // the cursor's motion at that depth
+    const Vec3 move = pixel * (d.x * side - d.y * rise); // the cursor's motion at that depth
     cg::Camera c = view.camera;
     c.position -= move;
     c.target -= move;
