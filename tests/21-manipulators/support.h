@@ -19,6 +19,7 @@
 namespace mtest {
 
 using manip::Ball;
+using manip::Similarity2;
 using manip::Quat;
 using manip::Vec2;
 using manip::Vec3;
@@ -43,6 +44,17 @@ inline Quat glmArcball(const Vec2& from, const Vec2& to, const Ball& ball) {
     const Quat q = glmTrackball(from, to, ball);
     return q * q;
 }
+
+// Eigen's umeyama on two pairs of points (eigen_reference_test.cpp): the similarity as the top
+// two rows of its 3 x 3 homogeneous matrix.
+struct Similarity2Reference {
+    double m[2][3];
+    Vec2 operator()(const Vec2& x) const {
+        return {m[0][0] * x.x + m[0][1] * x.y + m[0][2], m[1][0] * x.x + m[1][1] * x.y + m[1][2]};
+    }
+    double scale() const { return std::sqrt(m[0][0] * m[1][1] - m[0][1] * m[1][0]); }
+};
+Similarity2Reference umeyama(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2);
 
 // ---- comparisons --------------------------------------------------------------------------
 

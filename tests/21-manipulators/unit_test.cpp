@@ -5,8 +5,6 @@
 // Tolerances: 1e-12 for values worked by hand, 1e-9 against a reference or after a replay.
 #include "support.h"
 
-#include <Eigen/Geometry>
-
 using namespace manip;
 using namespace mtest;
 
@@ -16,15 +14,6 @@ const Ball kBall{{128, 128}, 96};
 // Mouse positions inside the ball, on its rim and outside it.
 const Vec2 kMice[] = {{128, 128}, {150, 100}, {90, 170}, {200, 140}, {60, 60},
                       {224, 128}, {128, 20},  {300, 128}, {10, 250}, {128, 129}};
-
-// The similarity Eigen's umeyama finds for the two pairs: the least-squares similarity of two
-// point sets (Umeyama 1991), exact when there are two points.
-Eigen::Matrix3d umeyama(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2) {
-    Eigen::Matrix2d src, dst;
-    src << p1.x, p2.x, p1.y, p2.y;
-    dst << q1.x, q2.x, q1.y, q2.y;
-    return Eigen::umeyama(src, dst, true);
-}
 
 } // namespace
 
@@ -65,12 +54,11 @@ TEST(Unit, Task1_MatchesEigenUmeyama) {
                              {{0, 0}, {0, 10}, {5, 5}, {-20, 5}}};
     for (const auto& c : cases) {
         const Similarity2 s = touchSimilarity(c[0], c[1], c[2], c[3]);
-        const Eigen::Matrix3d t = umeyama(c[0], c[1], c[2], c[3]);
-        EXPECT_NEAR(s.scale, std::sqrt(t.topLeftCorner<2, 2>().determinant()), 1e-9)
+        const Similarity2Reference t = umeyama(c[0], c[1], c[2], c[3]);
+        EXPECT_NEAR(s.scale, t.scale(), 1e-9)
             << "the scale against Eigen's umeyama (§21.3)";
         for (const Vec2& x : {Vec2(0, 0), Vec2(100, 0), Vec2(37, 81)}) {
-            const Eigen::Vector3d y = t * Eigen::Vector3d(x.x, x.y, 1);
-            EXPECT_TRUE(near(apply(s, x), Vec2(y.x(), y.y()), 1e-9))
+            EXPECT_TRUE(near(apply(s, x), t(x), 1e-9))
                 << "the similarity differs from Eigen's umeyama at " << str(x)
                 << ": the rotation ignored, or the translation not q1 - s R p1 (§21.3)";
         }
@@ -84,11 +72,10 @@ TEST(Unit, Task1_PinchScriptReplays) {
     const Script s = dataScript("pinch.txt");
     Interactor state(s);
     state.replay(s.events);
-    const Eigen::Matrix3d both = umeyama({45, 40}, {75, 50}, {44, 39}, {70, 74});
+    const Similarity2Reference both = umeyama({45, 40}, {75, 50}, {44, 39}, {70, 74});
     const Vec2 slide(20, -4);
     for (const Vec2& x : {Vec2(40, 33), Vec2(80, 57)}) {
-        const Eigen::Vector3d y = both * Eigen::Vector3d(x.x, x.y, 1);
-        EXPECT_TRUE(near(apply(state.card(), x), Vec2(y.x(), y.y()) + slide, 1e-9))
+        EXPECT_TRUE(near(apply(state.card(), x), both(x) + slide, 1e-9))
             << "the card after pinch.txt is not where the fingers put it (§21.3.3)";
     }
 }

@@ -3,8 +3,6 @@
 // special-cases the visible ones loses these points.
 #include "../support.h"
 
-#include <Eigen/Geometry>
-
 using namespace manip;
 using namespace mtest;
 
@@ -13,13 +11,9 @@ TEST(Hidden, Task1_OtherTouches) {
                              {{50, 50}, {50.000001, 50.000002}, {20, 80}, {20.000003, 79.999999}}};
     for (const auto& c : cases) {
         const Similarity2 s = touchSimilarity(c[0], c[1], c[2], c[3]);
-        Eigen::Matrix2d src, dst;
-        src << c[0].x, c[1].x, c[0].y, c[1].y;
-        dst << c[2].x, c[3].x, c[2].y, c[3].y;
-        const Eigen::Matrix3d t = Eigen::umeyama(src, dst, true);
+        const Similarity2Reference t = umeyama(c[0], c[1], c[2], c[3]);
         for (const Vec2& x : {Vec2(0, 0), Vec2(70, 20)}) {
-            const Eigen::Vector3d y = t * Eigen::Vector3d(x.x, x.y, 1);
-            EXPECT_TRUE(near(apply(s, x), Vec2(y.x(), y.y()), 1e-6 * std::max(1.0, s.scale)))
+            EXPECT_TRUE(near(apply(s, x), t(x), 1e-6 * std::max(1.0, s.scale)))
                 << "a hidden variant of two fingers";
         }
     }
