@@ -1,6 +1,7 @@
 // The viewer window (cg/viewer.h). Two CTest tests run this program (tests/common/CMakeLists.txt):
 // ViewerNoDisplay.* with DISPLAY unset, ViewerWindow.* under xvfb-run -a.
 #include "cg/error.h"
+#include "cg/gl_live.h"
 #include "cg/image.h"
 #include "cg/parallel.h"
 #include "cg/testing.h"
@@ -181,4 +182,27 @@ TEST(ViewerWindow, TileOfAnImageOfAnotherSizeIsRethrown) {
     EXPECT_THROW(cg::showWhileRendering("wrong size", 64, 48, [&](cg::ViewerSink& sink) {
         sink.tileDone(small, cg::Tile{0, 0, 16, 16});
     }), std::invalid_argument);
+}
+
+// cg::gl::showImage (cg/gl_live.h), which lab 21's window draws its CPU-made frames with: the
+// picture lands in the render target as it is, row 0 at the top, and a picture of another size
+// is stretched over the whole target. Headless (EGL), so it needs no display.
+TEST(ViewerNoDisplay, ShowImageCopiesAPictureTopRowFirst) {
+    const std::unique_ptr<cg::gl::Context> context = cg::gl::Context::headless();
+    cg::Image picture(3, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x)
+            picture.setRgb(x, y, glm::vec3(0.125f * float(x + 1), 0.25f * float(y + 1), 0.5f));
+    const cg::gl::RenderTarget same(3, 2, true);
+    cg::gl::showImage(picture, same);
+    const cg::Image got = same.read();
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x)
+            EXPECT_EQ(got.rgb(x, y), picture.rgb(x, y)) << "pixel (" << x << ", " << y << ")";
+    const cg::gl::RenderTarget twice(6, 4, true);
+    cg::gl::showImage(picture, twice);
+    const cg::Image big = twice.read();
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 6; ++x)
+            EXPECT_EQ(big.rgb(x, y), picture.rgb(x / 2, y / 2)) << "pixel (" << x << ", " << y << ")";
 }
