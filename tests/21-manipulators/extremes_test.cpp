@@ -73,6 +73,7 @@ TEST(Extremes, Task2_DragStartingOutsideTheBall) {
         << "a drag from outside the ball starts on its rim (§21.4.1)";
 }
 
+// Guards against: the same at the drag's end, where a person lets the mouse run past the ball.
 TEST(Extremes, Task2_DragEndingOutsideTheBall) {
     const Vec2 from(140, 120), to(-50, 400);
     const Quat q = trackballRotation(from, to, kBall);
@@ -126,6 +127,7 @@ TEST(Extremes, Task2_JustInsideAndJustOutside) {
 
 // ---------------------------------------------------------------- Task 21.3
 
+// Guards against: a mouse event that does not move turning the object (a * a not 1, or NaN).
 TEST(Extremes, Task3_ZeroLengthDragIsNoRotation) {
     for (const Vec2& m : {Vec2(128, 128), Vec2(150, 90), Vec2(400, 128)})
         EXPECT_TRUE(sameRotation(arcballRotation(m, m, kBall), Quat(1, 0, 0, 0), 1e-15))
@@ -159,6 +161,8 @@ TEST(Extremes, Task4_PointOnTheAxis) {
         << "a zero-length drag on the held axis is no rotation, not NaN";
 }
 
+// Guards against: a constraint that breaks the arcball's exact composition (a flip to the front
+// taken as a turn).
 TEST(Extremes, Task4_ClosedConstrainedDragReturns) {
     Script s = emptyScript(Tool::Constrained);
     s.events = circleDrag(kBall, 0.8, 64);
@@ -168,6 +172,7 @@ TEST(Extremes, Task4_ClosedConstrainedDragReturns) {
 
 // ---------------------------------------------------------------- Task 21.5
 
+// Guards against: a camera that creeps on mouse events that do not move (0 / 0 in the rates).
 TEST(Extremes, Task5_ZeroLengthDragsLeaveTheCamera) {
     View v = emptyScript(Tool::Unicam).view;
     const cg::Camera pan = unicamPan(v, {0.3, 0.2, 0}, {100, 100}, {100, 100});
@@ -210,6 +215,7 @@ TEST(Extremes, Task6_OrbitStopsShortOfThePole) {
     }
 }
 
+// Guards against: an orbit by nothing that still moves the camera (the pole's clamp pushing it).
 TEST(Extremes, Task6_ZeroLengthOrbitLeavesTheCamera) {
     View v = emptyScript(Tool::Unicam).view;
     v.camera.position = {2, 1, 5};
