@@ -254,6 +254,8 @@ TEST(ViewerWindow, ExplorerMakesThePictureAgainOnAChange) {
                      "throws", [] { return gradient(8, 8); },
                      [] () -> bool { throw std::runtime_error("the lab's control failed"); }),
                  std::runtime_error);
+}
+
 // cg::gl::showImage (cg/gl_live.h), which lab 21's window draws its CPU-made frames with: the
 // picture lands in the render target as it is, row 0 at the top, and a picture of another size
 // is stretched over the whole target. Headless (EGL), so it needs no display.
