@@ -20,7 +20,6 @@
 #include "pictures.h"
 #include "subdivision.h"
 
-#include <epoxy/gl.h>
 #include <glm/geometric.hpp>
 #include <imgui.h>
 
@@ -81,34 +80,6 @@ std::size_t triangleCount(const ControlMesh& mesh) {
     for (const auto& face : mesh.faces)
         n += face.size() - 2;
     return n;
-}
-
-// Copies a picture (linear RGB, row 0 at the top) into the window's render target: through an
-// RGBA float texture (RGB32F need not be renderable in GL 3.3) attached to a framebuffer of its
-// own, flipped to GL's bottom-up rows by the blit.
-void blitPicture(const cg::Image& picture, const cg::gl::RenderTarget& target) {
-    std::vector<float> rgba(std::size_t(picture.width) * std::size_t(picture.height) * 4, 1.0f);
-    for (int y = 0; y < picture.height; ++y)
-        for (int x = 0; x < picture.width; ++x)
-            for (int c = 0; c < 3; ++c)
-                rgba[(std::size_t(y) * std::size_t(picture.width) + std::size_t(x)) * 4 +
-                     std::size_t(c)] = picture.pixel(x, y)[c];
-    GLuint texture = 0, framebuffer = 0;
-    glGenTextures(1, &texture);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, picture.width, picture.height, 0, GL_RGBA, GL_FLOAT,
-                 rgba.data());
-    glGenFramebuffers(1, &framebuffer);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
-    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
-    const GLenum colour = GL_COLOR_ATTACHMENT0; // not the id buffer: floats cannot blit into it
-    glDrawBuffers(1, &colour);
-    glBlitFramebuffer(0, 0, picture.width, picture.height, 0, target.height(), target.width(), 0,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glDeleteFramebuffers(1, &framebuffer);
-    target.bind(); // its draw buffers as they were
-    glDeleteTextures(1, &texture);
 }
 
 void runStudy(const ControlMesh& control, const std::string& name, const fs::path& out,
@@ -227,7 +198,7 @@ int main(int argc, char** argv) {
                                               meshPicture(toTriMesh(m), flags.width))
                                      .first;
                         }
-                        blitPicture(it->second, target);
+                        cg::gl::showImage(it->second, target);
                     };
                     lab.controls = [&] {
                         ImGui::SliderInt("level", &shown, 0, std::max(most, levels));
