@@ -114,6 +114,21 @@ cg_add_lab(04-corner-cutting
     WINDOW_TEST corner_cutting.png --steps 3
     PICTURE corner_cutting.png)
 
+# Lab 05's tests hold L* against LittleCMS 2's cmsXYZ2Lab (TEST_LIBS; lcms2.h in its rubric's
+# reference_headers), as lab 28's do.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/05-perception)
+    pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
+    cg_add_lab(05-perception
+        TITLE   "Perception: CIE lightness, grey ramps even in luminance and in L*, Mach bands, simultaneous contrast, visible banding"
+        HEADER  perception.h
+        STUDENT perception.cpp
+        GIVEN   picture.cpp
+        TEST_LIBS PkgConfig::LCMS2
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST machbands.png --width 64 --ramp-width 16
+        PICTURE machbands.png)
+endif()
+
 # Lab 06 draws its scenes through the framework's ray queries (cg_mesh: Embree finds the
 # triangle each pixel sees); the student's code decides the colour.
 cg_add_lab(06-scene-graph-3d
