@@ -52,7 +52,7 @@ cg::TaskSurvey surveyPerceptionTasks() {
 // The stimuli's parameters, from the flags and then the window's sliders.
 struct Stimuli {
     int width = 256;            // pixels; every picture is width x width / 2
-    int rampWidth = 64;         // pixels, the Mach band ramp
+    int rampWidth = 64;         // pixels, the Mach band ramp (a quarter of the width)
     float dark = 0.05f;         // relative luminance left of the ramp
     float light = 0.6f;         // relative luminance right of it
     float patch = 0.18f;        // relative luminance of simultaneous contrast's patches
@@ -187,8 +187,10 @@ int main(int argc, char** argv) {
     cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kWindow | cg::kStudy | cg::kQuiet);
     Stimuli s;
     double jnd = 1.0;
-    app.add_option("--ramp-width", s.rampWidth, "Mach bands: the ramp's width in pixels")
-        ->check(CLI::Range(1, 4095));
+    CLI::Option* rampWidth =
+        app.add_option("--ramp-width", s.rampWidth,
+                       "Mach bands: the ramp's width in pixels (default: a quarter of --width)")
+            ->check(CLI::Range(1, 4095));
     app.add_option("--dark", s.dark, "Mach bands: the dark side's relative luminance")
         ->check(CLI::Range(0.0, 1.0));
     app.add_option("--light", s.light, "Mach bands: the light side's relative luminance")
@@ -214,6 +216,7 @@ int main(int argc, char** argv) {
             throw cg::InputError("--width: an even number of pixels from 16 to 4096, not " +
                                  std::to_string(flags.width));
         s.width = flags.width;
+        if (rampWidth->count() == 0) s.rampWidth = s.width / 4;
         if (s.rampWidth > s.width - 1)
             throw cg::InputError("--ramp-width: at most --width - 1 = " +
                                  std::to_string(s.width - 1) + " pixels, not " +
