@@ -327,6 +327,17 @@ endif()
 # Lab 28's tests hold the student's colour conversions against LittleCMS 2 (its sRGB profile, its
 # Lab and XYZ arithmetic and its tone curves): TEST_LIBS, so that a student file calling
 # LittleCMS does not link. The CIE's tables come from the framework (cg_spectrum).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/26-radiometry)
+    # Boost.Math's quadrature (header-only) is the tests' reference for the irradiance integral.
+    find_package(Boost 1.71 REQUIRED)
+    cg_add_lab(26-radiometry
+        TITLE   "Radiometry: solid angle, irradiance from a disk light by closed form and by Monte Carlo, Fresnel and Schlick"
+        HEADER  radiometry.h
+        STUDENT radiometry.cpp
+        TEST_LIBS Boost::headers
+        PICTURE irradiance.png)
+endif()
+
 if(EXISTS ${CMAKE_SOURCE_DIR}/labs/28-color)
     pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
     cg_add_lab(28-color
