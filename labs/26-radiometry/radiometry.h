@@ -23,7 +23,7 @@ namespace rad {
 
 // The scene's light: a disk centred on the z axis at height heightM, facing -z.
 struct DiskLight {
-    double radiusM = 0.5;  // disk radius, m
+    double radiusM = 1.0;  // disk radius, m
     double heightM = 1.0;  // height of its plane above the receiving plane z = 0, m
     double radiance = 1.0; // the same in every direction and from every point, W/(m^2 sr)
 };

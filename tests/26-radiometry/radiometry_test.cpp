@@ -223,7 +223,7 @@ TEST(Unit, Task4_SchlickErrorIsSmall) {
 // ---------------------------------------------------------------- Images
 
 namespace {
-const DiskLight kPictureLight{0.5, 1.0, 1.0};
+const DiskLight kPictureLight{1.0, 1.0, 1.0};
 }
 
 TEST(Images, Task2_AnalyticIrradianceMap) {
