@@ -137,6 +137,7 @@ void runStudy(const fs::path& out, uint64_t seed) {
             plot.add(std::string(c.name) + ", " + name, ns, rmse);
         }
     }
+    plot.setYDecades({-4, 1}); // room below the lines for the legend
     plot.setLegendCorner(cg::Corner::BottomLeft);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 800, 560);
