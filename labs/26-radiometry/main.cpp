@@ -170,22 +170,22 @@ int main(int argc, char** argv) {
         // Make every picture before writing any.
         std::optional<cg::Image> analytic, irradiance;
         std::optional<cg::Canvas> curves;
-        tasks.attempt("irradiance.png (left half)",
-                      [&] { analytic = analyticIrradianceMap(light, flags.width); });
-        if (analytic)
-            tasks.attempt("irradiance.png", [&] {
-                irradiance = sideBySide(
-                    *analytic,
-                    monteCarloIrradianceMap(light, flags.width, flags.spp, flags.seed).mean);
-            });
+        tasks.attempt("irradiance.png", [&] {
+            const cg::Image closedForm = analyticIrradianceMap(light, flags.width);
+            irradiance = sideBySide(
+                closedForm, monteCarloIrradianceMap(light, flags.width, flags.spp, flags.seed).mean);
+        });
+        // Without Task 26.3, the closed form's half alone.
+        if (!irradiance)
+            tasks.attempt("irradiance-analytic.png",
+                          [&] { analytic = analyticIrradianceMap(light, flags.width); });
         tasks.attempt("fresnel.png", [&] { curves = fresnelPicture(); });
         const fs::path out(flags.out);
-        if (irradiance) {
-            cg::saveImage(*irradiance, (out / "irradiance.png").string());
-            std::printf("wrote %s\n", (out / "irradiance.png").c_str());
-        } else if (analytic) {
-            cg::saveImage(*analytic, (out / "irradiance.png").string());
-            std::printf("wrote %s (the closed form only)\n", (out / "irradiance.png").c_str());
+        for (auto [image, name] : {std::pair{&irradiance, "irradiance.png"},
+                                   std::pair{&analytic, "irradiance-analytic.png"}}) {
+            if (!*image) continue;
+            cg::saveImage(**image, (out / name).string());
+            std::printf("wrote %s\n", (out / name).c_str());
         }
         if (curves) {
             curves->savePng((out / "fresnel.png").string(), kPicturePixelsPerMm);
