@@ -153,12 +153,24 @@ int main(int argc, char** argv) {
     flags.spp = 64;
     cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kSpp | cg::kSeed | cg::kStudy |
                                        cg::kQuiet);
+    // CLI::Range would print its bounds as 0.000000: say them as they are.
+    const CLI::Validator lengthM(
+        [](std::string& text) -> std::string {
+            double value = 0;
+            try {
+                value = std::stod(text);
+            } catch (const std::exception&) {
+                return "not a number: " + text;
+            }
+            return value >= 1e-9 && value <= 1e9 ? "" : "a length from 1e-9 to 1e9 m, not " + text;
+        },
+        "1e-9..1e9 m");
     DiskLight light;
     app.add_option("--light-radius", light.radiusM, "Radius of the disk light, m")
-        ->check(CLI::Range(1e-9, 1e9))
+        ->check(lengthM)
         ->capture_default_str();
     app.add_option("--light-height", light.heightM, "Height of the light above the receiver, m")
-        ->check(CLI::Range(1e-9, 1e9))
+        ->check(lengthM)
         ->capture_default_str();
     int samples = 100000;
     app.add_option("--samples", samples, "Samples per printed Monte Carlo estimate")
