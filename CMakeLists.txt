@@ -106,6 +106,18 @@ add_subdirectory(common)
 add_subdirectory(tests/common)
 
 # The labs, one declaration each (common/cmake/CgLab.cmake says what each produces).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/01-first-light)
+    pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
+    cg_add_lab(01-first-light
+        TITLE   "First light: the lamp over the table in watts, radiance, photons and display codes"
+        HEADER  first_light.h
+        STUDENT first_light.cpp
+        GIVEN   table.cpp
+        LIBS    cg_spectrum cg_eyeray
+        TEST_LIBS PkgConfig::LCMS2
+        PICTURE physical.png)
+endif()
+
 cg_add_lab(04-corner-cutting
     TITLE   "A 2D test bed: corner cutting of open and closed polygons, and its limit curve"
     HEADER  corner_cutting.h
