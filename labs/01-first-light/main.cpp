@@ -100,14 +100,15 @@ void runStudy(const fs::path& out, const TableScene& scene, bool quiet) {
         linErr.push_back(std::max(le, 1e-4));
         srgbErr.push_back(std::max(se, 1e-4));
     }
-    // The physical picture's own dark end: the share of table pixels whose code is 0.
+    // The physical picture's own dark end: the table pixels whose 8-bit code stands for a value
+    // more than 5% away from the pixel's own (a step a viewer can see in a smooth gradient).
     const cg::Image physical = renderPhysical(scene, 160, 120);
-    int table = 0, linZero = 0, srgbZero = 0;
+    int table = 0, linOff = 0, srgbOff = 0;
     for (std::size_t i = 0; i < physical.data.size(); i += 3)
-        if (physical.data[i] > 0) {
+        if (const double v = physical.data[i]; v > 0) {
             ++table;
-            linZero += linearCode8(physical.data[i]) == 0;
-            srgbZero += srgbCode8(physical.data[i]) == 0;
+            linOff += std::fabs(linearDecode8(linearCode8(v)) - v) > 0.05 * v;
+            srgbOff += std::fabs(srgbDecode8(srgbCode8(v)) - v) > 0.05 * v;
         }
     // Part 2: a disk lamp of radius 0.1 m at the lamp's height with the point lamp's intensity
     // straight down (L π R^2 = Φ / 4π), against its closed form, at 5 points of the table.
@@ -141,9 +142,9 @@ void runStudy(const fs::path& out, const TableScene& scene, bool quiet) {
         micros.push_back(us);
     }
     if (!quiet) {
-        std::printf("\ndark end of physical.png: %d table pixels, %d with linear code 0, %d with "
-                    "sRGB code 0\n",
-                    table, linZero, srgbZero);
+        std::printf("\nphysical.png at 160 x 120: of %d table pixels, %d (%.1f%%) are more than 5%% "
+                    "off in linear 8-bit codes, %d (%.1f%%) in sRGB codes\n",
+                    table, linOff, 100.0 * linOff / table, srgbOff, 100.0 * srgbOff / table);
         std::printf("relative error at display value 0.001: linear %.3g, sRGB %.3g\n",
                     std::fabs(linearDecode8(linearCode8(1e-3)) - 1e-3) / 1e-3,
                     std::fabs(srgbDecode8(srgbCode8(1e-3)) - 1e-3) / 1e-3);

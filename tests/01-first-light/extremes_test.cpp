@@ -75,14 +75,16 @@ TEST(Extremes, Task5_DiskTouchingAndEdgeOn) {
     const double near = diskIrradianceEstimate(disk, {0.0, 0, 0}, kUp, 256, 3);
     EXPECT_TRUE(std::isfinite(near) && near >= 0 && near <= kPi * disk.radiance * 1.5)
         << "disk 0.1 mm above: E = " << near << ", never above about π L (the whole hemisphere)";
-    EXPECT_EQ(diskIrradianceEstimate(disk, {0.1, 0, 0}, kUp, 0, 3), 0.0)
-        << "no samples: an estimate of 0, not 0/0";
 }
 
 // ---------------------------------------------------------------- bad input
 
-TEST(BadInput, Task1_NegativeHeightRefused) {
-    std::string err;
-    EXPECT_EQ(cg::testing::runLabDriver("--lamp-height -1 --quiet", err), 1) << err;
-    EXPECT_NE(err.find("--lamp-height"), std::string::npos) << err;
+// Guards against: 0/0 = NaN from an estimate with no samples, or a loop that never ends on a
+// negative count. (The driver's flags are checked by tests/01-first-light/bad/.)
+TEST(BadInput, Task5_NoSamplesGiveZero) {
+    DiskLamp disk;
+    disk.radiance = 1;
+    for (int n : {0, -5})
+        EXPECT_EQ(diskIrradianceEstimate(disk, {0.1, 0, 0}, kUp, n, 3), 0.0)
+            << n << " samples: an estimate of 0, not 0/0";
 }

@@ -107,7 +107,8 @@ TEST(Unit, Task3_LumensNotWatts) {
     for (std::size_t i = 0; i < lamp.grid.count; ++i)
         want += 683 * lamp.values[i] * cmf.yBar.at(lamp.grid.nm(i));
     EXPECT_LT(relErr(luminousFluxLm(lamp, cmf), want), 1e-9)
-        << "resample onto the observer's grid and integrate against ȳ, times 683 lm/W";
+        << "watts are not lumens: resample onto the observer's grid and integrate against ȳ, "
+           "times 683 lm/W (§1.5.1)";
     EXPECT_LT(luminousFluxLm(lamp, cmf), 0.5 * 683 * 100)
         << "100 W of a 2848 K spectrum is far fewer than 68300 lm: watts treated as lumens?";
 }
