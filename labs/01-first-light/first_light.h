@@ -16,9 +16,9 @@ namespace light {
 constexpr double kMinDistanceM = 1e-3; // m
 
 // Physical constants (CODATA, exact in the SI since 2019).
-constexpr double kPlanckJs = 6.62607015e-34;       // h, J s
-constexpr double kLightSpeedMps = 299792458.0;     // c, m/s
-constexpr double kLumensPerWatt = 683.0;           // K_m, lm/W at 555 nm (540 THz)
+constexpr double kPlanckJs = 6.62607015e-34;   // h, J s
+constexpr double kLightSpeedMps = 299792458.0; // c, m/s
+constexpr double kLumensPerWatt = 683.0;       // K_m, lm/W at 555 nm (540 THz)
 
 // Task 01.1 (§1.3, §1.13.1): the irradiance, W/m^2, that a point lamp of `lampPowerW` watts,
 // radiating equally in all directions from `lampM`, gives a surface at `pointM` whose unit

@@ -86,8 +86,8 @@ void printNumbers(const TableScene& scene) {
 void runStudy(const fs::path& out, const TableScene& scene, bool quiet) {
     // Part 1: 8-bit codes of the dark tones. Display values from 1e-4 to 1 (log spaced); the
     // relative error of the value each code stands for, linear codes against sRGB codes.
-    cg::CsvTable enc({"display_value", "linear_code", "linear_rel_error", "srgb_code",
-                      "srgb_rel_error"});
+    cg::CsvTable enc(
+        {"display_value", "linear_code", "linear_rel_error", "srgb_code", "srgb_rel_error"});
     std::vector<double> vs, linErr, srgbErr;
     for (int i = 0; i <= 40; ++i) {
         const double v = std::pow(10.0, -4.0 + i / 10.0);
@@ -142,9 +142,10 @@ void runStudy(const fs::path& out, const TableScene& scene, bool quiet) {
         micros.push_back(us);
     }
     if (!quiet) {
-        std::printf("\nphysical.png at 160 x 120: of %d table pixels, %d (%.1f%%) are more than 5%% "
-                    "off in linear 8-bit codes, %d (%.1f%%) in sRGB codes\n",
-                    table, linOff, 100.0 * linOff / table, srgbOff, 100.0 * srgbOff / table);
+        std::printf(
+            "\nphysical.png at 160 x 120: of %d table pixels, %d (%.1f%%) are more than 5%% "
+            "off in linear 8-bit codes, %d (%.1f%%) in sRGB codes\n",
+            table, linOff, 100.0 * linOff / table, srgbOff, 100.0 * srgbOff / table);
         std::printf("relative error at display value 0.001: linear %.3g, sRGB %.3g\n",
                     std::fabs(linearDecode8(linearCode8(1e-3)) - 1e-3) / 1e-3,
                     std::fabs(srgbDecode8(srgbCode8(1e-3)) - 1e-3) / 1e-3);

@@ -32,7 +32,8 @@ bool tablePoint(const TableScene& scene, const cg::Camera& camera, int width, in
     const double t = -ray.origin.y / ray.direction.y;
     pointM = ray.origin + t * ray.direction;
     pointM.y = 0;
-    return std::fabs(pointM.x) <= scene.tableHalfSizeM && std::fabs(pointM.z) <= scene.tableHalfSizeM;
+    return std::fabs(pointM.x) <= scene.tableHalfSizeM &&
+           std::fabs(pointM.z) <= scene.tableHalfSizeM;
 }
 
 template <typename Shade>
@@ -64,11 +65,9 @@ cg::Image renderPhysical(const TableScene& scene, int width, int height) {
 cg::Image renderConventional(const TableScene& scene, int width, int height) {
     // Scaled so that both pictures agree under the lamp: there the physical value is the albedo.
     const glm::dvec3 under{0.0, 0.0, 0.0};
-    const double atUnder =
-        conventionalShade(scene.attenuation, scene.lampM(), under, kUp, 1.0);
+    const double atUnder = conventionalShade(scene.attenuation, scene.lampM(), under, kUp, 1.0);
     return render(scene, width, height, [&](const glm::dvec3& p) {
-        return conventionalShade(scene.attenuation, scene.lampM(), p, kUp, scene.albedo) /
-               atUnder;
+        return conventionalShade(scene.attenuation, scene.lampM(), p, kUp, scene.albedo) / atUnder;
     });
 }
 
@@ -91,8 +90,8 @@ int linearCode8(double value) {
     return int(std::lround(255 * std::clamp(value, 0.0, 1.0)));
 }
 int srgbCode8(double value) {
-    return int(std::lround(255 * std::clamp(through(std::clamp(value, 0.0, 1.0), cg::encodeSrgb),
-                                            0.0, 1.0)));
+    return int(std::lround(
+        255 * std::clamp(through(std::clamp(value, 0.0, 1.0), cg::encodeSrgb), 0.0, 1.0)));
 }
 double linearDecode8(int code) {
     return std::clamp(code, 0, 255) / 255.0;

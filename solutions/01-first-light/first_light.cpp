@@ -25,8 +25,8 @@ namespace light {
 // surface tilted by θ from the lamp catches cos θ of it. Hold d at kMinDistanceM at least.
 double irradiance(double lampPowerW, const glm::dvec3& lampM, const glm::dvec3& pointM,
                   const glm::dvec3& normal) {
-    const glm::dvec3 toLamp = lampM - pointM;                             // m
-    const double d = std::max(glm::length(toLamp), kMinDistanceM);        // m
+    const glm::dvec3 toLamp = lampM - pointM;                            // m
+    const double d = std::max(glm::length(toLamp), kMinDistanceM);       // m
     const double cosTheta = std::max(0.0, glm::dot(normal, toLamp)) / d; // 0 behind the surface
     return lampPowerW / (4 * std::numbers::pi * d * d) * cosTheta;
 }

@@ -69,8 +69,8 @@ TEST(Extremes, Task5_DiskTouchingAndEdgeOn) {
     disk.radiusM = 0.2;
     disk.radiance = 1;
     const double e = diskIrradianceEstimate(disk, {0.05, 0, 0}, kUp, 256, 3);
-    EXPECT_TRUE(std::isfinite(e) && e >= 0) << "disk in the table's plane: E = " << e
-                                            << "; both cosines are 0, and d is held at 1 mm";
+    EXPECT_TRUE(std::isfinite(e) && e >= 0)
+        << "disk in the table's plane: E = " << e << "; both cosines are 0, and d is held at 1 mm";
     disk.centreM = {0, 1e-4, 0};
     const double near = diskIrradianceEstimate(disk, {0.0, 0, 0}, kUp, 256, 3);
     EXPECT_TRUE(std::isfinite(near) && near >= 0 && near <= kPi * disk.radiance * 1.5)

@@ -7,11 +7,11 @@
 #include "table.h"
 
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <lcms2.h>
 #include <numbers>
-#include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 namespace ftest {
 

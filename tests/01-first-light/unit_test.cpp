@@ -193,8 +193,7 @@ TEST(Images, Task2_PhysicalPicture) {
 }
 
 TEST(Images, Task4_ConventionalPicture) {
-    cg::testing::expectMatchesReference("conventional",
-                                        renderConventional(TableScene{}, 160, 120),
+    cg::testing::expectMatchesReference("conventional", renderConventional(TableScene{}, 160, 120),
                                         kConventionalHint);
 }
 
@@ -233,8 +232,8 @@ TEST(Images, Task2_DisplayCodesAreSrgb) {
     const cg::Image encoded = cg::encodeSrgb(image);
     int worst = 0;
     for (std::size_t i = 0; i < image.data.size(); ++i)
-        worst = std::max(worst, std::abs(int(std::lround(255 * encoded.data[i])) -
-                                         lcms().code8(image.data[i])));
+        worst = std::max(
+            worst, std::abs(int(std::lround(255 * encoded.data[i])) - lcms().code8(image.data[i])));
     EXPECT_LE(worst, 1) << "the physical picture's values must be linear radiance over the "
                            "white, encoded once as sRGB by the display (§1.13.4)";
     EXPECT_EQ(srgbCode8(0.5), lcms().code8(0.5));

@@ -25,7 +25,8 @@ TEST(Hidden, Task3_TwoLines) {
     EXPECT_LT(relErr(photonRate(s) / 200, (2 * 450e-9 + 3 * 650e-9) / hc), 1e-9)
         << "a hidden variant: two lines (cg::integrate multiplies by the 200 nm step)";
     const cg::ColourMatchingFunctions& cmf = cg::cie1931();
-    const double lm = luminousFluxLm(cg::Spectrum(cg::wavelengthGrid(450, 451, 1), {2.0, 0.0}), cmf);
+    const double lm =
+        luminousFluxLm(cg::Spectrum(cg::wavelengthGrid(450, 451, 1), {2.0, 0.0}), cmf);
     EXPECT_NEAR(lm, 683 * 2 * cmf.yBar.at(450), 1e-9) << "a hidden variant: 2 W at 450 nm";
 }
 
@@ -35,8 +36,7 @@ TEST(Hidden, Task2_LowerLampPicture) {
     scene.lampHeightM = 0.5;
     scene.lampPowerW = 40;
     scene.albedo = 0.8;
-    cg::testing::expectMatchesReferenceIn(CG_LAB_HIDDEN_REF_DIR, "physical_low",
-                                          renderPhysical(scene, 96, 72),
-                                          "a hidden variant: the lamp at 0.5 m, 40 W, albedo 0.8",
-                                          cg::testing::labThresholds());
+    cg::testing::expectMatchesReferenceIn(
+        CG_LAB_HIDDEN_REF_DIR, "physical_low", renderPhysical(scene, 96, 72),
+        "a hidden variant: the lamp at 0.5 m, 40 W, albedo 0.8", cg::testing::labThresholds());
 }
