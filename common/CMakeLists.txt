@@ -1,7 +1,7 @@
 # The framework: library `cg`, one header per module under include/cg/.
 add_library(cg STATIC
     src/camera.cpp src/canvas.cpp src/cli.cpp src/paths.cpp src/compare.cpp src/image.cpp src/parallel.cpp src/plot.cpp
-    src/point_editor.cpp src/points_file.cpp src/progress.cpp src/rng.cpp src/scene.cpp src/stats.cpp src/estimate_check.cpp src/timing.cpp src/task_survey.cpp
+    src/error.cpp src/point_editor.cpp src/points_file.cpp src/progress.cpp src/rng.cpp src/scene.cpp src/stats.cpp src/estimate_check.cpp src/timing.cpp src/task_survey.cpp
     src/signal.cpp)
 target_include_directories(cg PUBLIC include)
 target_include_directories(cg SYSTEM PRIVATE ${PCG_INCLUDE_DIR})

@@ -21,4 +21,18 @@ private:
     int line_ = 0;
 };
 
+// One word of a text file read as a finite number: all of the word must be the number ("0.5x"
+// is not one), and "nan", "inf" and a value past a double's range ("1e999") are not finite. A
+// value too small for a double ("1e-400") reads as the nearest one, 0 or a denormal.
+//
+// numberProblem returns "" and sets `value` when the word is one, or the reason it is not:
+//   "'ten' is not a number"            "'1e999' is not a finite number"
+// `unit`, when given, ends the second ("... is not a finite number of mm"); `what`, when
+// given, ends both in parentheses ("'bright' is not a number (ambient R G B)").
+std::string numberProblem(const std::string& word, double& value, const std::string& unit = "",
+                          const std::string& what = "");
+// The same, thrown as InputError(file, line, reason).
+double finiteNumber(const std::string& word, const std::string& file, int line,
+                    const std::string& unit = "", const std::string& what = "");
+
 } // namespace cg
