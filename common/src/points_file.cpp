@@ -2,7 +2,6 @@
 #include "cg/error.h"
 #include "cg/plot.h" // CsvTable::number: the shortest text that reads back exactly
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -26,18 +25,8 @@ std::vector<std::string> words(const std::string& line) {
 
 // One number, all of the word, finite; what went wrong otherwise.
 bool number(const std::string& word, double& value, std::string& why) {
-    char* end = nullptr;
-    errno = 0;
-    value = std::strtod(word.c_str(), &end);
-    if (end == word.c_str() || *end != '\0') {
-        why = "'" + word + "' is not a number";
-        return false;
-    }
-    if (!std::isfinite(value) || errno == ERANGE) {
-        why = "'" + word + "' is not a finite number of mm";
-        return false;
-    }
-    return true;
+    why = numberProblem(word, value, "mm");
+    return why.empty();
 }
 
 } // namespace

@@ -247,10 +247,7 @@ ObjNumberLines checkObjLines(const std::string& path) {
         (word == "v" ? at.v : at.vn).push_back(n);
         int count = 0;
         while (s >> word) {
-            char* end = nullptr;
-            const double x = std::strtod(word.c_str(), &end);
-            if (*end != '\0' || !std::isfinite(x))
-                throw InputError(path, n, "'" + word + "' is not a finite number");
+            finiteNumber(word, path, n);
             ++count;
         }
         if (count < 3)

@@ -186,12 +186,9 @@ public:
     }
     double number(const char* what) {
         const std::string w = word(what);
-        // strtod, not stod: 1e999 is a number too big for a double (HUGE_VAL), not a word.
-        char* end = nullptr;
-        const double x = std::strtod(w.c_str(), &end);
-        const std::size_t used = std::size_t(end - w.c_str());
-        if (used == 0 || used != w.size()) fail("'" + w + "' is not a number (" + what + ")");
-        if (!std::isfinite(x)) fail("'" + w + "' is not a finite number (" + what + ")");
+        double x = 0;
+        const std::string why = cg::numberProblem(w, x, "", what);
+        if (!why.empty()) fail(why);
         return x;
     }
     int integer(const char* what, int lo, int hi) {

@@ -57,13 +57,8 @@ inline Scene parseScene(std::istream& in, const std::string& fileName, bool chec
     auto numbers = [&](std::istringstream& words, const std::string& key, int n) {
         std::vector<double> v;
         std::string word;
-        while (words >> word) {
-            std::istringstream number(word);
-            double x;
-            if (!(number >> x) || !number.eof() || !std::isfinite(x))
-                fail(lineNo, "'" + word + "' is not a finite number");
-            v.push_back(x);
-        }
+        while (words >> word)
+            v.push_back(cg::finiteNumber(word, fileName, lineNo));
         if (int(v.size()) != n)
             fail(lineNo, "'" + key + "' needs " + std::to_string(n) + " number(s), found " +
                              std::to_string(v.size()));

@@ -80,12 +80,7 @@ Signal readSignal(const std::string& path) {
             throw cg::InputError(path, number,
                                  "expected one number a line, found " + std::to_string(w.size()) +
                                      " words");
-        char* end = nullptr;
-        const double v = std::strtod(w[0].c_str(), &end);
-        if (end == w[0].c_str() || *end != '\0')
-            throw cg::InputError(path, number, "'" + w[0] + "' is not a number");
-        if (!std::isfinite(v))
-            throw cg::InputError(path, number, "'" + w[0] + "' is not a finite number");
+        const double v = cg::finiteNumber(w[0], path, number);
         if (s.size() == kMaxSignal)
             throw cg::InputError(path, number,
                                  "more than " + std::to_string(kMaxSignal) + " samples");

@@ -1,8 +1,8 @@
 // Lab 21-manipulators: the interactor (given; interactor.h says what it does).
 #include "interactor.h"
+#include "cg/error.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -65,12 +65,8 @@ struct LineReader {
     int line;
     [[noreturn]] void fail(const std::string& why) const { throw cg::InputError(name, line, why); }
     double number(const std::string& word) const {
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(word.c_str(), &end);
-        if (end == word.c_str() || *end != '\0') fail("'" + word + "' is not a number");
-        if (!std::isfinite(v) || errno == ERANGE || std::fabs(v) > kMaxCoordinate)
-            fail("'" + word + "' is not a finite number within 1e6");
+        const double v = cg::finiteNumber(word, name, line);
+        if (std::fabs(v) > kMaxCoordinate) fail("'" + word + "' is beyond 1e6 in size (pixels or mm)");
         return v;
     }
     void count(const std::vector<std::string>& w, std::size_t n, const char* form) const {

@@ -1,5 +1,6 @@
 // The control-mesh file (given): mesh_file.h says the format.
 #include "mesh_file.h"
+#include "cg/error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,16 +36,7 @@ int vertexIndex(const std::string& word, int vertexCount, const std::string& pat
 double number(std::istringstream& in, const std::string& path, int line) {
     std::string word;
     if (!(in >> word)) throw cg::InputError(path, line, "expected 3 numbers (x y z)");
-    std::size_t used = 0;
-    double x = 0;
-    try {
-        x = std::stod(word, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != word.size()) throw cg::InputError(path, line, "'" + word + "' is not a number");
-    if (!std::isfinite(x)) throw cg::InputError(path, line, "'" + word + "' is not finite");
-    return x;
+    return cg::finiteNumber(word, path, line);
 }
 
 // The surface checks, each naming the line of the face or crease at fault. Edges (from, to,

@@ -1,5 +1,6 @@
 // Lab 24-implicits (given): the field file's reader and the scene's field.
 #include "scene.h"
+#include "cg/error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,13 +70,7 @@ namespace {
 
 // One number of a line, finite.
 double number(const std::string& word, const std::string& file, int line) {
-    char* end = nullptr;
-    const double v = std::strtod(word.c_str(), &end); // 1e999 reads as infinity, not an error
-    if (word.empty() || end != word.c_str() + word.size())
-        throw cg::InputError(file, line, "'" + word + "' is not a number");
-    if (!std::isfinite(v))
-        throw cg::InputError(file, line, "'" + word + "' is not a finite number");
-    return v;
+    return cg::finiteNumber(word, file, line);
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 //   tools/labs run 26-radiometry -- --light-radius 2      a larger light (m)
 //   tools/labs run 26-radiometry -- --study               also study.csv and study.png
 #include "cg/cli.h"
+#include "cg/error.h"
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/task_survey.h"
@@ -157,11 +158,8 @@ int main(int argc, char** argv) {
     const CLI::Validator lengthM(
         [](std::string& text) -> std::string {
             double value = 0;
-            try {
-                value = std::stod(text);
-            } catch (const std::exception&) {
-                return "not a number: " + text;
-            }
+            const std::string why = cg::numberProblem(text, value, "metres");
+            if (!why.empty()) return why;
             return value >= 1e-9 && value <= 1e9 ? "" : "a length from 1e-9 to 1e9 m, not " + text;
         },
         "1e-9..1e9 m");

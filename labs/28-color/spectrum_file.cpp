@@ -2,7 +2,6 @@
 #include "spectrum_file.h"
 #include "cg/error.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -17,18 +16,8 @@ namespace {
 constexpr std::size_t kMaxSamples = 100000; // 0.01 nm over the visible range is 47 000
 
 bool readNumber(const std::string& word, double& value, std::string& why) {
-    char* end = nullptr;
-    errno = 0;
-    value = std::strtod(word.c_str(), &end);
-    if (end == word.c_str() || *end != '\0') {
-        why = "'" + word + "' is not a number";
-        return false;
-    }
-    if (!std::isfinite(value) || errno == ERANGE) {
-        why = "'" + word + "' is not a finite number";
-        return false;
-    }
-    return true;
+    why = cg::numberProblem(word, value);
+    return why.empty();
 }
 
 std::string show(double v) {

@@ -5,6 +5,7 @@
 // ball bouncing to rest against a thin wall.
 #pragma once
 #include "dynamics.h"
+#include "cg/error.h"
 
 #include <cmath>
 #include <fstream>
@@ -156,18 +157,7 @@ inline std::vector<KeyPose> readKeyPoses(const std::string& path) {
         std::vector<double> v;
         std::string word;
         while (words >> word) {
-            std::size_t used = 0;
-            double value = 0;
-            try {
-                value = std::stod(word, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used != word.size())
-                throw cg::InputError(path, number, "'" + word + "' is not a number");
-            if (!std::isfinite(value))
-                throw cg::InputError(path, number, "'" + word + "' is not a finite number");
-            v.push_back(value);
+            v.push_back(cg::finiteNumber(word, path, number));
         }
         if (v.empty()) continue;
         if (v.size() != 8)

@@ -1,6 +1,7 @@
 # Unit tests of the framework, one file per module of common/; one CTest test runs them all.
 add_executable(cg_common_tests
-    camera_test.cpp canvas_test.cpp cli_test.cpp compare_test.cpp eye_ray_test.cpp image_test.cpp
+    camera_test.cpp canvas_test.cpp cli_test.cpp compare_test.cpp error_test.cpp eye_ray_test.cpp
+    image_test.cpp
     mesh_test.cpp parallel_test.cpp plot_test.cpp point_editor_test.cpp progress_test.cpp
     raytrace_test.cpp rng_test.cpp scene_test.cpp signal_test.cpp spectrum_test.cpp stats_test.cpp
     timing_test.cpp todo_test.cpp)

@@ -39,6 +39,7 @@ find_path(TINYOBJ_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
 # The scene loader and the OBJ loader (common/src/scene.cpp), with tinyobjloader compiled in
 # (instrumented too), in doubles as the main build's tinyobjloader_double.
 add_library(fuzz_scene_lib STATIC ${KIT}/common/src/scene.cpp ${KIT}/common/src/camera.cpp
+                                  ${KIT}/common/src/error.cpp
                                   ${CMAKE_CURRENT_SOURCE_DIR}/tinyobj_impl.cpp)
 target_include_directories(fuzz_scene_lib PUBLIC ${KIT}/common/include)
 target_include_directories(fuzz_scene_lib SYSTEM PRIVATE ${TINYOBJ_INCLUDE_DIR})
@@ -56,7 +57,7 @@ add_library(fuzz_stubs OBJECT stubs.cpp)
 target_include_directories(fuzz_stubs PRIVATE ${KIT}/common/include)
 target_link_libraries(fuzz_stubs PRIVATE glm::glm)
 add_executable(fuzz_points points_fuzz.cpp $<TARGET_OBJECTS:fuzz_stubs>
-                           ${KIT}/common/src/points_file.cpp)
+                           ${KIT}/common/src/points_file.cpp ${KIT}/common/src/error.cpp)
 target_include_directories(fuzz_points PRIVATE ${KIT}/common/include)
 target_link_libraries(fuzz_points PRIVATE glm::glm)
 
