@@ -72,8 +72,10 @@ inline cg::Image sideBySide(const cg::Image& left, const cg::Image& right) {
 inline cg::Canvas fresnelPicture() {
     const float w = 70.0f, h = 50.0f, margin = 9.0f;
     cg::Canvas c(3 * margin + 2 * w, 2 * margin + h + 4.0f);
-    const glm::vec3 dark[2] = {{0.0f, 0.19f, 0.45f}, {0.55f, 0.08f, 0.0f}};
-    const glm::vec3 light[2] = {{0.45f, 0.65f, 0.95f}, {0.98f, 0.6f, 0.3f}};
+    // Linear values: (0.6, 0, 0) shows as a plain red once encoded in sRGB, where (0.55, 0.08, 0)
+    // showed as orange.
+    const glm::vec3 dark[2] = {{0.0f, 0.19f, 0.45f}, {0.6f, 0.0f, 0.0f}};
+    const glm::vec3 light[2] = {{0.45f, 0.65f, 0.95f}, {0.95f, 0.3f, 0.3f}};
     const double eta[2][2] = {{1.0, 1.5}, {1.5, 1.0}};
     const char* titles[2] = {"R: Fresnel (dark), Schlick (light)", "Schlick - Fresnel (+-0.05)"};
     for (int panel = 0; panel < 2; ++panel) {
@@ -105,7 +107,9 @@ inline cg::Canvas fresnelPicture() {
             }
         }
         c.label(at(0, hi) + glm::vec2(1.0f, 1.5f), titles[panel], 3.2f);
+        c.label(at(0, lo) + glm::vec2(-1.0f, -5.0f), "0", 2.8f);
         c.label(at(90, lo) + glm::vec2(-5.0f, -5.0f), "90", 2.8f);
+        c.label(at(45, lo) + glm::vec2(-12.0f, -5.0f), "incidence, degrees", 2.8f);
     }
     c.label(glm::vec2(margin + 2, 2 * margin + h - 12), "air to glass (blue)", 2.8f, dark[0]);
     c.label(glm::vec2(margin + 2, 2 * margin + h - 16), "glass to air (red)", 2.8f, dark[1]);
