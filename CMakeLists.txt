@@ -381,6 +381,7 @@ cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h
     STUDENT monte_carlo.cpp
+    TEST_LIBS cg_chisquare
     PICTURE hemispheres.png)
 
 cg_add_lab(32-path-tracer

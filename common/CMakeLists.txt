@@ -56,6 +56,16 @@ target_link_libraries(cg_border PUBLIC cg PRIVATE OpenImageIO::OpenImageIO)
 add_library(cg_spectrum STATIC src/spectrum.cpp src/cie_tables.cpp)
 target_include_directories(cg_spectrum PUBLIC include)
 
+# Pearson's chi-square goodness of fit (cg/chi_square.h, header-only), for the tests of a sampler
+# against the density it claims: its p-value from Boost.Math's incomplete gamma function. Labs 27
+# and 30 link it into their tests (TEST_LIBS) and list libboost-dev in their packages.txt.
+find_package(Boost 1.65 QUIET)
+if(Boost_FOUND)
+    add_library(cg_chisquare INTERFACE)
+    target_include_directories(cg_chisquare INTERFACE include)
+    target_link_libraries(cg_chisquare INTERFACE Boost::headers)
+endif()
+
 # OpenGL for the shader labs (cg/gl.h): a headless context through EGL (Mesa's surfaceless
 # platform: no display, no GPU), render targets, shader programs, meshes; GL and EGL functions
 # from libepoxy.

@@ -1,6 +1,7 @@
 // Helpers shared by lab 30-monte-carlo's tests: samplers built from the student's functions,
 // the z-test of an estimate against an exact integral, and the chi-square test of a sampler.
 #pragma once
+#include "cg/chi_square.h"
 #include "cg/testing.h"
 #include "monte_carlo.h"
 #include <algorithm>
@@ -49,75 +50,15 @@ inline void expectUnbiased(const cg::RunningStats& s, double exact, const std::s
 
 // ---------------------------------------------------------------- chi-square goodness of fit
 
-// The regularized upper incomplete gamma function Q(a, x) = Gamma(a, x) / Gamma(a): a series
-// below x = a + 1, Lentz's continued fraction above (the usual split, where each converges fast).
-inline double upperGammaQ(double a, double x) {
-    if (x <= 0) return 1.0;
-    const double logPrefix = a * std::log(x) - x - std::lgamma(a);
-    if (x < a + 1) {
-        double term = 1.0 / a, sum = term;
-        for (int n = 1; n < 10000 && std::abs(term) > 1e-17 * std::abs(sum); ++n) {
-            term *= x / (a + n);
-            sum += term;
-        }
-        return 1.0 - sum * std::exp(logPrefix);
-    }
-    const double tiny = 1e-300;
-    double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
-    for (int i = 1; i < 10000; ++i) {
-        const double an = -i * (i - a);
-        b += 2;
-        d = an * d + b;
-        d = std::abs(d) < tiny ? tiny : d;
-        c = b + an / c;
-        c = std::abs(c) < tiny ? tiny : c;
-        d = 1 / d;
-        const double step = d * c;
-        h *= step;
-        if (std::abs(step - 1) < 1e-15) break;
-    }
-    return std::exp(logPrefix) * h;
-}
-
 // The lab's chi-square tests together keep a 1% chance of a false alarm: Sidak's correction
 // gives each of the kChiSquareTests tests the significance 1 - 0.99^(1/kChiSquareTests).
 constexpr int kChiSquareTests = 4; // disk, two hemispheres, and one hidden
 inline double sidakSignificance() {
-    return 1.0 - std::pow(0.99, 1.0 / kChiSquareTests);
+    return cg::sidakSignificance(kChiSquareTests);
 }
 
-struct ChiSquare {
-    double statistic = 0;
-    int degreesOfFreedom = 0;
-    double pValue = 1;
-};
-
-// Pearson's chi-square of observed against expected counts; cells whose expected count is
-// under 5 are pooled with their neighbours (in order) until the pool's is at least 5.
-inline ChiSquare chiSquare(const std::vector<double>& observed,
-                           const std::vector<double>& expected) {
-    std::vector<double> o, e;
-    double po = 0, pe = 0;
-    for (size_t i = 0; i < observed.size(); ++i) {
-        po += observed[i];
-        pe += expected[i];
-        if (pe >= 5) {
-            o.push_back(po);
-            e.push_back(pe);
-            po = pe = 0;
-        }
-    }
-    if (pe > 0 && !e.empty()) {
-        o.back() += po;
-        e.back() += pe;
-    }
-    ChiSquare r;
-    for (size_t i = 0; i < o.size(); ++i)
-        r.statistic += (o[i] - e[i]) * (o[i] - e[i]) / e[i];
-    r.degreesOfFreedom = int(o.size()) - 1;
-    r.pValue = upperGammaQ(r.degreesOfFreedom / 2.0, r.statistic / 2.0);
-    return r;
-}
+using cg::ChiSquare;
+using cg::chiSquare;
 
 // Draws n points with sample(u) from a fixed seed and sorts each into one of `cells` cells of
 // equal probability under the density the sampler claims (cell(point) returns the cell, or -1

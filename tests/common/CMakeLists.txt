@@ -7,6 +7,11 @@ add_executable(cg_common_tests
     timing_test.cpp todo_test.cpp)
 target_link_libraries(cg_common_tests PRIVATE cg cg_raytrace cg_mesh cg_border cg_eyeray cg_spectrum
                       cg_test GTest::gtest)
+# cg/chi_square.h needs Boost.Math, which only the labs that test samplers list (27, 30).
+if(TARGET cg_chisquare)
+    target_sources(cg_common_tests PRIVATE chi_square_test.cpp)
+    target_link_libraries(cg_common_tests PRIVATE cg_chisquare)
+endif()
 add_test(NAME common COMMAND cg_common_tests)
 set_tests_properties(common PROPERTIES LABELS "common" TIMEOUT 120
                      ENVIRONMENT "CG_TEST_OUT=${CMAKE_BINARY_DIR}/test-output/common")
