@@ -421,6 +421,19 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/35-dynamics)
         PICTURE particles.png)
 endif()
 
+# Lab 36's tests hold the depth encodings to GLM's own packing (glm::packUnorm1x16 and float's
+# rounding; header-only, so the rubric's reference_headers refuses glm/gtc/packing.hpp in a
+# submission) and the z-fighting it measures to the tests' own count by ray and plane.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/36-visibility)
+    cg_add_lab(36-visibility
+        TITLE   "Visibility: depth encodings, supersampling, culling and clipping, painter's and BSP orders"
+        HEADER  visibility.h
+        STUDENT visibility.cpp
+        GIVEN   pipeline.cpp
+        TEST_LIBS cg_mesh
+        PICTURE scene.png)
+endif()
+
 cg_write_lab_manifest()
 
 # A driver copied out of the build's bin/ cannot find the kit (cg-source-root.txt is beside it):
