@@ -176,13 +176,20 @@ int main(int argc, char** argv) {
     app.add_flag("--no-culling", noCulling, "Draw back faces and triangles outside the frustum");
 
     return cg::runMain(app, argc, argv, [&] {
-        cg::TaskSurvey tasks = surveyVisibilityTasks();
         const int n = int(std::lround(std::sqrt(double(flags.spp))));
         if (n * n != flags.spp)
             throw cg::InputError("--spp " + std::to_string(flags.spp) +
                                  ": samples per pixel must be a square (1, 4, 9, 16, ...)");
         if (n > 16) throw cg::InputError("--spp: at most 256 samples per pixel");
+        // Each sample holds a depth, a colour and an id (24 bytes): at most 2^25 of them.
+        const double samples = double(flags.width) * flags.height * flags.spp;
+        if (samples > 33554432.0)
+            throw cg::InputError("--width " + std::to_string(flags.width) + " --height " +
+                                 std::to_string(flags.height) + " --spp " +
+                                 std::to_string(flags.spp) +
+                                 ": too many samples for the buffer (at most 2^25)");
         const Triangles scene = readScene(flags.scene);
+        cg::TaskSurvey tasks = surveyVisibilityTasks(); // after the input is checked
         const cg::Camera camera = sceneCamera();
         const Culling culling{!noCulling, !noCulling};
         const glm::dvec3 forward = glm::normalize(camera.target - camera.position);

@@ -219,7 +219,8 @@ TEST(Unit, Task4_FrustumCullingOfWhollyOutside) {
 TEST(Unit, Task4_BackfaceCullingInWorldSpace) {
     const Triangle front{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, glm::vec3(1.0f), 0};
     EXPECT_FALSE(facesAway(front, {0.2, 0.2, 5}))
-        << "counter-clockwise seen from +z, eye at +z: a front face (§36.6)";
+        << "counter-clockwise seen from +z, eye at +z: a front face; culled, the test has the "
+           "wrong winding (§36.6)";
     EXPECT_TRUE(facesAway(front, {0.2, 0.2, -5}))
         << "the same triangle seen from -z: its back (§36.6); the wrong winding flips both";
     EXPECT_TRUE(facesAway(front, {3, 3, 0})) << "the eye in the triangle's plane: edge on, culled";
