@@ -262,7 +262,8 @@ TEST(Unit, Task5_InsideIsUnchanged) {
 TEST(Unit, Task5_ClipsToTheSquare) {
     using V = glm::dvec4;
     const std::vector<V> p = clipToFrustum({V(0, 0, 0, 1), V(4, 0, 0, 1), V(0, 4, 0, 1)});
-    ASSERT_EQ(p.size(), 4u) << "clipped by x = w and y = w the triangle leaves a square (§36.5.3)";
+    ASSERT_EQ(p.size(), 4u) << "clipped by x = w and y = w the triangle leaves a square; cut each "
+                               "edge where w - x (or w - y) is 0, between its ends (§36.5.3)";
     double area = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const V& a = p[i];
