@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
         cg::TaskSurvey tasks = surveyVisibilityTasks(); // after the input is checked
         const cg::Camera camera = sceneCamera();
         const Culling culling{!noCulling, !noCulling};
-        const glm::dvec3 forward = glm::normalize(camera.target - camera.position);
+        const glm::dvec3 forward = viewDirection(camera);
         const fs::path out(flags.out);
 
         // Made first, written after: nothing is half written.

@@ -35,6 +35,10 @@ cg::Camera sceneCamera(double zNear, double zFar) {
     return c;
 }
 
+glm::dvec3 viewDirection(const cg::Camera& camera) {
+    return -glm::dvec3(camera.cameraToWorld()[2]);
+}
+
 std::vector<ScreenTriangle> toScreen(const Triangles& scene, const cg::Camera& camera, int width,
                                      int height, Culling culling, CullCounts* counts) {
     CullCounts local;

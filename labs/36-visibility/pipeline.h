@@ -18,6 +18,9 @@ inline const glm::vec3 kBackground{1.0f, 1.0f, 1.0f};
 // and far planes.
 cg::Camera sceneCamera(double zNear = 0.5, double zFar = 20.0);
 
+// The unit direction a camera looks along: its own -z axis in world space.
+glm::dvec3 viewDirection(const cg::Camera& camera);
+
 // What the culling did to a scene, triangle by triangle.
 struct CullCounts {
     int input = 0;      // triangles given

@@ -121,7 +121,7 @@ TEST(Extremes, Task7_CoplanarTrianglesShareANode) {
 TEST(Extremes, Task6_CyclicOverlapDefeatsThePainter) {
     const Triangles sticks = cyclicSticks();
     const cg::Camera camera = sceneCamera();
-    const glm::dvec3 forward = glm::normalize(camera.target - camera.position);
+    const glm::dvec3 forward = viewDirection(camera);
     const SampleBuffer z = renderDepthBuffer(sticks, camera, 96, 72, 1, Encoding::Float32);
     const SampleBuffer painter =
         renderInOrder(painterOrder(sticks, camera.position, forward), camera, 96, 72, 1);

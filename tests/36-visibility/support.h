@@ -45,16 +45,22 @@ inline double referenceCode(Encoding e, double d) {
         const long double top = 16777215.0L, c = std::clamp<long double>(d, 0, 1) * top;
         return double(std::floor(c + 0.5L));
     }
-    case Encoding::Float32:
-        return double(float(d));
-    case Encoding::ReversedFloat:
-        return double(float(1.0 - d));
+    case Encoding::Float32: {
+        const float stored = static_cast<float>(d); // float's own rounding to nearest
+        return stored;
     }
-    return d;
+    case Encoding::ReversedFloat: {
+        const float stored = static_cast<float>(1.0 - d);
+        return stored;
+    }
+    }
+    return kNaN;
 }
 
+// Reversed depth stores 1 - d: there the larger code is the nearer.
 inline bool referenceNearer(Encoding e, double a, double b) {
-    return e == Encoding::ReversedFloat ? a > b : a < b;
+    if (e != Encoding::ReversedFloat) return a < b;
+    return b < a;
 }
 
 // The z-fighting of zFightScene counted without the lab's code: at each pixel centre the eye

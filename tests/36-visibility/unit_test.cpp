@@ -380,7 +380,7 @@ TEST(Images, Task3_Scene) {
 TEST(Images, Task6_Painter) {
     const Triangles scene = readScene(dataFile("scene.txt"));
     const cg::Camera camera = sceneCamera();
-    const glm::dvec3 forward = glm::normalize(camera.target - camera.position);
+    const glm::dvec3 forward = viewDirection(camera);
     cg::testing::expectMatchesReference(
         "painter",
         picture(renderInOrder(painterOrder(scene, camera.position, forward), camera, 128, 96, 2)),
