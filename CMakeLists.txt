@@ -431,6 +431,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/36-visibility)
         STUDENT visibility.cpp
         GIVEN   pipeline.cpp
         TEST_LIBS cg_mesh
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST zfight_live.png --width 64 --height 64 --spp 1
         PICTURE scene.png)
 endif()
 

@@ -9,12 +9,14 @@
 //   tools/labs run 36-visibility -- --ratio 1e4     z-fighting at near/far 1e4
 //   tools/labs run 36-visibility -- --scene labs/36-visibility/data/cyclic.txt
 //   tools/labs run 36-visibility -- --study         also study.csv, study.png, study_depth.png
+//   tools/labs run 36-visibility -- --window        z-fighting live: a near/far slider, the encodings
 // clang-format on
 //
 // Scene files: one triangle a line, "ax ay az bx by bz cx cy cz r g b" ('#' comments), seen by
 // the lab's camera (pipeline.h: sceneCamera).
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/task_survey.h"
@@ -22,6 +24,9 @@
 #include "pipeline.h"
 #include "visibility.h"
 
+#include <imgui.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -168,7 +173,7 @@ int main(int argc, char** argv) {
     flags.scene = std::string(CG_LAB_DATA_DIR) + "/scene.txt";
     cg::addCommonFlags(app, flags,
                        cg::kOut | cg::kScene | cg::kWidth | cg::kHeight | cg::kSpp | cg::kStudy |
-                           cg::kQuiet);
+                           cg::kWindow | cg::kQuiet);
     double ratio = 1e6;
     app.add_option("--ratio", ratio, "far / near of the z-fighting picture")
         ->check(CLI::Range(1.5, 1e9));
@@ -216,6 +221,43 @@ int main(int argc, char** argv) {
         tasks.attempt("zfight.png", [&] {
             pictures.push_back({"zfight.png", zFightPanels(ratio, flags.width, flags.height, n)});
         });
+        // The window: the z-fighting scene in one encoding at a time, near/far on a slider; when
+        // it closes, what it showed last is zfight_live.png.
+        const std::vector<std::string> windowNeeds = {"36.1", "36.2", "36.3", "36.4", "36.5"};
+        if (flags.window && tasks.written(windowNeeds)) {
+            int shown = 1; // 24-bit fixed
+            float logRatio = float(std::log10(ratio));
+            double fraction = 0;
+            cg::Image live;
+            // Room for the controls beside the picture.
+            const int wide = std::max(flags.width, 512), high = std::max(flags.height, 384);
+            cg::runExplorer(
+                "36-visibility: z-fighting, live (red: the farther surface wins)",
+                [&] {
+                    const ZFightScene s = zFightScene(std::pow(10.0, double(logRatio)));
+                    const SampleBuffer b =
+                        renderDepthBuffer(s.triangles, s.camera, wide, high, n,
+                                          kEncodings[std::size_t(shown)].encoding);
+                    fraction = zFightingFraction(b);
+                    live = picture(b);
+                    return live;
+                },
+                [&] {
+                    bool changed = false;
+                    for (std::size_t k = 0; k < kEncodings.size(); ++k)
+                        changed |= ImGui::RadioButton(kEncodings[k].what, &shown, int(k));
+                    ImGui::SetNextItemWidth(180);
+                    changed |= ImGui::SliderFloat("log10 far/near", &logRatio, 1.0f, 8.0f, "%.2f");
+                    ImGui::Text("the farther wins %.1f%%", fraction * 100);
+                    return changed;
+                });
+            std::printf("the window closed on %s at far/near %.3g: zfight_live.png shows it\n",
+                        kEncodings[std::size_t(shown)].what, std::pow(10.0, double(logRatio)));
+            pictures.push_back({"zfight_live.png", live});
+        } else if (flags.window) {
+            tasks.skip("the window", windowNeeds);
+        }
+
         fs::create_directories(out);
         for (const auto& [name, image] : pictures) {
             cg::saveImage(image, (out / name).string());
