@@ -72,8 +72,8 @@ cg::Image zFightPanels(double ratio, int width, int height, int n) {
     const int w = width / 2, h = height / 2;
     cg::Image all(2 * w, 2 * h);
     for (std::size_t k = 0; k < kEncodings.size(); ++k) {
-        const cg::Image one = picture(
-            renderDepthBuffer(s.triangles, s.camera, w, h, n, kEncodings[k].encoding));
+        const cg::Image one =
+            picture(renderDepthBuffer(s.triangles, s.camera, w, h, n, kEncodings[k].encoding));
         const int ox = int(k % 2) * w, oy = int(k / 2) * h;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
@@ -203,15 +203,15 @@ int main(int argc, char** argv) {
         // Made first, written after: nothing is half written.
         std::vector<std::pair<std::string, cg::Image>> pictures;
         tasks.attempt("scene.png", [&] {
-            pictures.push_back({"scene.png", picture(renderDepthBuffer(
-                                                 scene, camera, flags.width, flags.height, n,
-                                                 Encoding::Float32, culling))});
+            pictures.push_back(
+                {"scene.png", picture(renderDepthBuffer(scene, camera, flags.width, flags.height, n,
+                                                        Encoding::Float32, culling))});
         });
         tasks.attempt("painter.png", [&] {
             pictures.push_back(
-                {"painter.png", picture(renderInOrder(painterOrder(scene, camera.position, forward),
-                                                      camera, flags.width, flags.height, n,
-                                                      culling))});
+                {"painter.png",
+                 picture(renderInOrder(painterOrder(scene, camera.position, forward), camera,
+                                       flags.width, flags.height, n, culling))});
         });
         tasks.attempt("bsp.png", [&] {
             pictures.push_back(

@@ -72,8 +72,8 @@ std::vector<ScreenTriangle> toScreen(const Triangles& scene, const cg::Camera& c
         std::vector<glm::dvec3> screen;
         for (const glm::dvec4& q : polygon) {
             const glm::dvec3 ndc = glm::dvec3(q) / q.w;
-            screen.push_back({(ndc.x + 1) * 0.5 * width, (1 - ndc.y) * 0.5 * height,
-                              (ndc.z + 1) * 0.5});
+            screen.push_back(
+                {(ndc.x + 1) * 0.5 * width, (1 - ndc.y) * 0.5 * height, (ndc.z + 1) * 0.5});
         }
         for (std::size_t i = 1; i + 1 < screen.size(); ++i) // a fan from the first corner
             out.push_back({{screen[0], screen[i], screen[i + 1]}, t.colour, t.id});
@@ -119,8 +119,10 @@ ZFightScene zFightScene(double ratio, double gap) {
         p3(-a * d1, a * d1, -d1);
     const double s1 = 1 + gap;
     const glm::vec3 red(0.85f, 0.15f, 0.1f), green(0.1f, 0.6f, 0.2f);
-    s.triangles = {{s1 * p0, s1 * p1, s1 * p2, red, 1}, {s1 * p0, s1 * p2, s1 * p3, red, 1},
-                   {p0, p1, p2, green, 0},             {p0, p2, p3, green, 0}};
+    s.triangles = {{s1 * p0, s1 * p1, s1 * p2, red, 1},
+                   {s1 * p0, s1 * p2, s1 * p3, red, 1},
+                   {p0, p1, p2, green, 0},
+                   {p0, p2, p3, green, 0}};
     return s;
 }
 
@@ -157,8 +159,11 @@ Triangles readScene(const std::string& path) {
             if (v[i] < 0 || v[i] > 1)
                 throw cg::InputError(path, line,
                                      "colour " + w[std::size_t(i)] + " is outside [0, 1] (r g b)");
-        Triangle t{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]},
-                   glm::vec3(float(v[9]), float(v[10]), float(v[11])), int(scene.size())};
+        Triangle t{{v[0], v[1], v[2]},
+                   {v[3], v[4], v[5]},
+                   {v[6], v[7], v[8]},
+                   glm::vec3(float(v[9]), float(v[10]), float(v[11])),
+                   int(scene.size())};
         scene.push_back(t);
     }
     if (scene.empty()) throw cg::InputError(path + ": no triangles in the scene file");

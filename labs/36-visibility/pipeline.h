@@ -23,12 +23,12 @@ glm::dvec3 viewDirection(const cg::Camera& camera);
 
 // What the culling did to a scene, triangle by triangle.
 struct CullCounts {
-    int input = 0;      // triangles given
-    int backfacing = 0; // dropped by facesAway (when backface culling is on)
-    int outside = 0;    // dropped by outsideFrustum (when frustum culling is on)
+    int input = 0;       // triangles given
+    int backfacing = 0;  // dropped by facesAway (when backface culling is on)
+    int outside = 0;     // dropped by outsideFrustum (when frustum culling is on)
     int clippedAway = 0; // reached clipToFrustum and nothing was left
-    int clipped = 0;    // of those drawn, how many clipToFrustum changed
-    int screen = 0;     // screen triangles out (each clipped polygon a fan)
+    int clipped = 0;     // of those drawn, how many clipToFrustum changed
+    int screen = 0;      // screen triangles out (each clipped polygon a fan)
 };
 
 struct Culling {
@@ -39,7 +39,8 @@ struct Culling {
 // The scene's triangles on the screen: culled (Task 36.4), clipped (Task 36.5), divided by w
 // and mapped to pixels and window depth.
 std::vector<ScreenTriangle> toScreen(const Triangles& scene, const cg::Camera& camera, int width,
-                                     int height, Culling culling = {}, CullCounts* counts = nullptr);
+                                     int height, Culling culling = {},
+                                     CullCounts* counts = nullptr);
 
 // Draws the scene with the depth buffer (Task 36.2) in the order given, n x n samples a pixel.
 SampleBuffer renderDepthBuffer(const Triangles& scene, const cg::Camera& camera, int width,

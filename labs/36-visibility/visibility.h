@@ -46,10 +46,14 @@ inline constexpr std::array<EncodingInfo, 4> kEncodings = {{
 // What a buffer holds before anything is drawn: the far plane's code (given).
 inline double clearDepth(Encoding e) {
     switch (e) {
-    case Encoding::Fixed16: return 65535.0;
-    case Encoding::Fixed24: return 16777215.0;
-    case Encoding::Float32: return 1.0;
-    case Encoding::ReversedFloat: return 0.0;
+    case Encoding::Fixed16:
+        return 65535.0;
+    case Encoding::Fixed24:
+        return 16777215.0;
+    case Encoding::Float32:
+        return 1.0;
+    case Encoding::ReversedFloat:
+        return 0.0;
     }
     return 1.0;
 }
@@ -87,11 +91,11 @@ struct ScreenTriangle {
 // Sample (i, j) of pixel (x, y) is entry ((y * width + x) * n + j) * n + i of each array.
 struct SampleBuffer {
     int width = 0, height = 0;
-    int n = 1;                        // samples per pixel side: n * n per pixel
+    int n = 1; // samples per pixel side: n * n per pixel
     Encoding encoding = Encoding::Float32;
-    std::vector<double> depth;        // stored codes; clearDepth(encoding) where nothing is drawn
-    std::vector<glm::vec3> colour;    // the background where nothing is drawn
-    std::vector<int> id;              // -1 where nothing is drawn
+    std::vector<double> depth;     // stored codes; clearDepth(encoding) where nothing is drawn
+    std::vector<glm::vec3> colour; // the background where nothing is drawn
+    std::vector<int> id;           // -1 where nothing is drawn
 };
 
 // A buffer with every sample cleared (given).

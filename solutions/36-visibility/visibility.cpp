@@ -50,8 +50,7 @@ bool nearer(Encoding e, double a, double b) {
 // Task 36.2 (§36.9.1, and lab 15's §15.6 loop): for each triangle, the samples in its bounding
 // box: the three edge functions (top-left rule on ties), d by the barycentric weights, encoded,
 // and the depth test.
-void rasterize(const std::vector<ScreenTriangle>& triangles, SampleBuffer& buffer,
-               bool depthTest) {
+void rasterize(const std::vector<ScreenTriangle>& triangles, SampleBuffer& buffer, bool depthTest) {
     const int n = buffer.n;
     const double step = 1.0 / n;
     for (const ScreenTriangle& tri : triangles) {

@@ -74,8 +74,8 @@ TEST(Extremes, Task5_TriangleCrossingTheEyePlane) {
                    "z = -w in clip space, before dividing by w (§36.5.3)";
             EXPECT_GE(p.z, -1e-9) << "a corner in front of the near plane (d < 0) after clipping";
         }
-    const SampleBuffer b = renderDepthBuffer(one, camera, 96, 72, 1, Encoding::Float32,
-                                             Culling{false, false});
+    const SampleBuffer b =
+        renderDepthBuffer(one, camera, 96, 72, 1, Encoding::Float32, Culling{false, false});
     const std::vector<cg::MeshHit> hits = cg::meshHits(asMesh(one), camera, 96, 72);
     int differ = 0, covered = 0;
     for (std::size_t k = 0; k < hits.size(); ++k) {

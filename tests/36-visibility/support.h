@@ -103,7 +103,8 @@ inline cg::TriMesh asMesh(const Triangles& scene) {
     return m;
 }
 
-// The three sticks of scene.txt (two triangles each), each over the next: no order of whole triangles is right.
+// The three sticks of scene.txt (two triangles each), each over the next: no order of whole
+// triangles is right.
 inline Triangles cyclicSticks() {
     Triangles all = readScene(dataFile("scene.txt"));
     return Triangles(all.begin() + 4, all.begin() + 10);

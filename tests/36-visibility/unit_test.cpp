@@ -31,7 +31,8 @@ TEST(Unit, Task1_FixedPointMatchesGlmPackUnorm) {
                "fits (§36.3.1)";
         EXPECT_EQ(encodeDepth(Encoding::Fixed24, d), referenceCode(Encoding::Fixed24, d))
             << "d = " << d << ": 24-bit fixed is round(d (2^24 - 1)); a scale of 2^24 forgets the "
-            << "2^n - 1 scale, truncation instead of rounding is off by one half the time (§36.3.1)";
+            << "2^n - 1 scale, truncation instead of rounding is off by one half the time "
+               "(§36.3.1)";
     }
 }
 
@@ -188,9 +189,8 @@ TEST(Unit, Task3_ResolveIsTheMeanOfTheSamples) {
 // 1.125, 1.375, ... so one of four is covered: the pixel is 1/4 the triangle's colour.
 TEST(Unit, Task3_EdgePixelIsItsCoverage) {
     SampleBuffer b = clearedBuffer(3, 3, 4, Encoding::Float32, glm::vec3(0.0f));
-    rasterize({screenTriangle({-10, -10, 0.5}, {1.3, -10, 0.5}, {1.3, 20, 0.5}, 1,
-                              glm::vec3(1.0f))},
-              b);
+    rasterize(
+        {screenTriangle({-10, -10, 0.5}, {1.3, -10, 0.5}, {1.3, 20, 0.5}, 1, glm::vec3(1.0f))}, b);
     const std::vector<glm::vec3> p = resolve(b);
     EXPECT_NEAR(p[1 * 3 + 1].x, 0.25f, 1e-6f)
         << "with 4 x 4 samples, an edge at x = 1.3 covers one column of pixel 1: 1/4 of the "
@@ -393,8 +393,8 @@ TEST(Images, Task7_Bsp) {
     const cg::Camera camera = sceneCamera();
     cg::testing::expectMatchesReference(
         "bsp",
-        picture(renderInOrder(bspBackToFront(buildBsp(scene), camera.position), camera, 128, 96,
-                              2)),
+        picture(
+            renderInOrder(bspBackToFront(buildBsp(scene), camera.position), camera, 128, 96, 2)),
         "the BSP order (§36.4.3) should look like scene.png: holes mean split pieces were "
         "dropped, a wrong overlap a wrong side at some node");
 }

@@ -10,8 +10,8 @@ TEST(Hidden, Task1_OtherRatios) {
     for (const EncodingInfo& e : kEncodings)
         for (double ratio : {3e2, 3e3, 3e5}) {
             const ZFightScene s = zFightScene(ratio);
-            const double got = zFightingFraction(
-                renderDepthBuffer(s.triangles, s.camera, 40, 40, 1, e.encoding));
+            const double got =
+                zFightingFraction(renderDepthBuffer(s.triangles, s.camera, 40, 40, 1, e.encoding));
             EXPECT_NEAR(got, referenceZFighting(e.encoding, ratio, 40), 0.02)
                 << "a hidden variant: " << e.what << " at far/near " << ratio << " (§36.3.1)";
         }
