@@ -181,6 +181,9 @@ int main(int argc, char** argv) {
     app.add_flag("--no-culling", noCulling, "Draw back faces and triangles outside the frustum");
 
     return cg::runMain(app, argc, argv, [&] {
+        if (!std::isfinite(ratio)) // CLI11's range lets NaN through
+            throw cg::InputError("--ratio " + std::to_string(ratio) +
+                                 ": far / near must be a finite number");
         const int n = int(std::lround(std::sqrt(double(flags.spp))));
         if (n * n != flags.spp)
             throw cg::InputError("--spp " + std::to_string(flags.spp) +
