@@ -137,7 +137,9 @@ TEST(BadInput, Task2_NonFiniteCornersDrawNothing) {
               b);
     EXPECT_EQ(std::count(b.id.begin(), b.id.end(), 1), 0)
         << "a triangle with a NaN corner must draw nothing (its area is not finite)";
-    SUCCEED();
+    EXPECT_EQ(std::count(b.id.begin(), b.id.end(), 2), 0)
+        << "a triangle with corners at 1e300 has an infinite area: it must draw nothing rather "
+           "than loop over a bounding box past the buffer";
 }
 
 TEST(BadInput, Task7_DegenerateTrianglesAreLeftOut) {

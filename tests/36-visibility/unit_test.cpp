@@ -148,6 +148,24 @@ TEST(Unit, Task2_DepthTestKeepsTheNearer) {
     }
 }
 
+// A near triangle covers the left quarter of pixel (1, 1) (the edge at x = 1.3, 4 x 4 samples),
+// then a far one covers the whole pixel: each sample keeps its own nearest, so the pixel is 1/4
+// near (red) and 3/4 far (green). One depth per pixel (the first sample's) would turn the far
+// one away from all 16 and leave 3/4 background.
+TEST(Unit, Task2_DepthTestPerSample) {
+    SampleBuffer b = clearedBuffer(3, 3, 4, Encoding::Float32, glm::vec3(0.0f));
+    rasterize(
+        {screenTriangle({-10, -10, 0.2}, {1.3, -10, 0.2}, {1.3, 20, 0.2}, 1, glm::vec3(1, 0, 0)),
+         screenTriangle({-10, -10, 0.6}, {20, -10, 0.6}, {-10, 20, 0.6}, 2, glm::vec3(0, 1, 0))},
+        b);
+    const glm::vec3 p = resolve(b)[1 * 3 + 1];
+    EXPECT_NEAR(p.x, 0.25f, 1e-6f) << "the near quarter of the pixel";
+    EXPECT_NEAR(p.y, 0.75f, 1e-6f)
+        << "the far triangle must win the three quarters the near one does not cover: the depth "
+           "test is per sample, before the resolve averages; one depth per pixel is a depth "
+           "resolved before the samples (§36.9.1)";
+}
+
 // The default scene with no culling at one sample a pixel: the nearest triangle at each pixel
 // centre is the one Embree's ray finds (cg::meshHits). They may differ on an edge, where
 // Embree's test and the top-left rule decide a sample on the edge differently.
