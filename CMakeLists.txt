@@ -421,6 +421,25 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/35-dynamics)
         PICTURE particles.png)
 endif()
 
+# Lab 37's tests hold the student's four structures against Embree 3's rtcIntersect1 and
+# rtcOccluded1 on the same triangles and rays (TEST_LIBS: a student file that calls Embree does
+# not link; the rubric's reference_headers refuses embree3/); its benchmark races the solution's
+# BVH against Embree on one thread (a benchmark links TEST_LIBS too).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/37-bvh)
+    find_package(embree 3 REQUIRED)
+    cg_add_lab(37-bvh
+        TITLE   "Spatial data structures: a list, a uniform grid, a binned-SAH BVH and a kd-tree behind one ray query"
+        HEADER  accel.h
+        STUDENT bvh.cpp
+        GIVEN   query.cpp scenes.cpp pictures.cpp
+        LIBS    cg_eyeray
+        TEST_LIBS embree
+        BENCHMARK benchmark.cpp
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST heatmap.png --width 64 --height 64 --triangles 2000
+        PICTURE heatmap.png)
+endif()
+
 cg_write_lab_manifest()
 
 # A driver copied out of the build's bin/ cannot find the kit (cg-source-root.txt is beside it):
