@@ -86,7 +86,8 @@ std::optional<Hit> traceBvh(const Bvh& bvh, const Ray& ray, Query query, TraceSt
 
 // Task 37.8 (§37.6.2): the node's box cut in half across its longest side; a triangle goes to
 // each side its box reaches (both, when it straddles the plane). Stops at maxLeafSize, at the
-// depth 8 + 1.3 log2 n (pbrt's rule), or when every triangle straddles (no split separates them).
+// depth 8 + 1.3 log2 n (pbrt's rule), or when more than half the triangles would go to both
+// sides (the plane separates too little to pay for the copies).
 KdTree buildKdTree(const Triangles& triangles, int maxLeafSize) {
     CG_TODO("Task 37.8: middle splits across the longest side, straddlers on both sides");
 }

@@ -92,7 +92,7 @@ Structure structureNamed(const std::string& name) {
 
 std::vector<Ray> readRaysFile(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw cg::InputError(path, 0, "cannot open the rays file");
+    if (!in) throw cg::InputError(path + ": cannot open the rays file");
     std::vector<Ray> rays;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
@@ -176,11 +176,10 @@ void printSummary(const Triangles& triangles, const BuildOptions& options,
         }
     });
     if (!quiet)
-        std::printf("%zu triangles; %zu camera rays\n%-8s %10s %10s %10s %8s %12s %12s %10s\n",
+        std::printf("%zu triangles; %zu camera rays (the list: 256 of them)\n%-8s %10s %10s %10s %8s %12s %12s %10s\n",
                     triangles.size(), primary.size(), "", "build ms", "nodes", "references",
                     "agrees", "nodes/ray", "tris/ray", "Mrays/s");
     for (Structure s : kStructures) {
-        if (s == Structure::List && triangles.size() > 50000) continue; // minutes, not seconds
         tasks.attempt("the " + structureName(s) + "'s summary", [&] {
             std::unique_ptr<RayQuery> q;
             const double build = secondsOf([&] { q = makeQuery(s, triangles, options); });
@@ -191,14 +190,18 @@ void printSummary(const Triangles& triangles, const BuildOptions& options,
                 agree += h.has_value() == truth[k].has_value() &&
                          (!h || std::abs(h->t - truth[k]->t) <= 1e-6f * truth[k]->t);
             }
+            // The list answers a few hundred of the camera's rays (each tests every triangle).
+            const std::size_t count = s == Structure::List ? std::min<std::size_t>(
+                                                                 primary.size(), 256)
+                                                           : primary.size();
             TraceStats st;
             const double trace = secondsOf([&] {
-                for (const Ray& r : primary)
-                    q->closestHit(r, st);
+                for (std::size_t k = 0; k < count; ++k)
+                    q->closestHit(primary[(k * 7919) % primary.size()], st);
             });
-            const double n = double(std::max<std::size_t>(primary.size(), 1));
+            const double n = double(std::max<std::size_t>(count, 1));
             if (!quiet)
-                std::printf("%-8s %10.2f %10zu %10zu %4d/%-3zu %12.1f %12.1f %10.2f\n",
+                std::printf("%-8s %10.2f %10zu %10zu %4d/%-3zu %12.1f %12.1f %10.3g\n",
                             structureName(s).c_str(), build * 1e3, q->nodes(), q->references(),
                             agree, haveTruth ? random.size() : 0, st.nodesVisited / n,
                             st.trianglesTested / n, n / trace * 1e-6);

@@ -15,7 +15,7 @@ cg::Image shadedPicture(const RayQuery& query, const Triangles& triangles,
 
 // Nodes (or cells) visited plus triangles tested by each pixel's closest-hit query, on a fixed
 // ramp: black 0, blue, red, yellow, white at kHeatMax and above. Its mean is `meanWork`.
-constexpr double kHeatMax = 200;
+constexpr double kHeatMax = 100;
 cg::Image heatMap(const RayQuery& query, const cg::Camera& camera, int width, int height,
                   double* meanWork = nullptr);
 

@@ -417,7 +417,8 @@ std::optional<Hit> traceBvh(const Bvh& bvh, const Ray& ray, Query query, TraceSt
 
 // Task 37.8 (§37.6.2): the node's box cut in half across its longest side; a triangle goes to
 // each side its box reaches (both, when it straddles the plane). Stops at maxLeafSize, at the
-// depth 8 + 1.3 log2 n (pbrt's rule), or when every triangle straddles (no split separates them).
+// depth 8 + 1.3 log2 n (pbrt's rule), or when more than half the triangles would go to both
+// sides (the plane separates too little to pay for the copies).
 KdTree buildKdTree(const Triangles& triangles, int maxLeafSize) {
     KdTree tree;
     tree.triangles = triangles;
@@ -461,7 +462,7 @@ KdTree buildKdTree(const Triangles& triangles, int maxLeafSize) {
             if (b.lo[axis] <= split) below.push_back(i);
             if (b.hi[axis] >= split) above.push_back(i);
         }
-        if (int(below.size()) == n && int(above.size()) == n) {
+        if (below.size() + above.size() > std::size_t(n) * 3 / 2) {
             makeLeaf();
             continue;
         }

@@ -218,7 +218,7 @@ TEST(Extremes, Task8_HundredThousandTrianglesInOnePoint) {
     const KdTree tree = buildKdTree(t);
     EXPECT_LE(tree.leafTriangles.size(), 2 * t.size())
         << "a kd-tree of 10^5 triangles in one point holds " << tree.leafTriangles.size()
-        << " references: stop splitting when every triangle straddles the plane";
+        << " references: stop splitting when the plane separates nothing (every triangle on both sides)";
     TraceStats s;
     EXPECT_FALSE(traceKdTree(tree, rayFrom({1, 2, 0}, {0, 0, 1}), Query::Closest, s));
 }
