@@ -43,9 +43,11 @@ PreparedRay prepareRay(const Ray& ray) {
 // the triangle into, recomputed in double when one is exactly 0 (the edge case that decides
 // which of two neighbours is hit).
 bool intersectTriangle(const PreparedRay& r, const Triangle& triangle, float tMax, Hit& hit) {
-    const glm::vec3 A = triangle.p0 - r.ray.origin;
-    const glm::vec3 B = triangle.p1 - r.ray.origin;
-    const glm::vec3 C = triangle.p2 - r.ray.origin;
+    const glm::vec3 a3 = triangle.p0 - r.ray.origin;
+    const glm::vec3 b3 = triangle.p1 - r.ray.origin;
+    const glm::vec3 c3 = triangle.p2 - r.ray.origin;
+    // Components by a run-time axis through a pointer: glm's operator[] is a switch.
+    const float *A = &a3.x, *B = &b3.x, *C = &c3.x;
     const float ax = A[r.kx] - r.sx * A[r.kz], ay = A[r.ky] - r.sy * A[r.kz];
     const float bx = B[r.kx] - r.sx * B[r.kz], by = B[r.ky] - r.sy * B[r.kz];
     const float cx = C[r.kx] - r.sx * C[r.kz], cy = C[r.ky] - r.sy * C[r.kz];
@@ -76,10 +78,11 @@ bool boxEntry(const PreparedRay& r, const Box& box, float tMax, float& tEntry) {
     constexpr float kWiden = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
     float t0 = r.ray.tMin, t1 = tMax;
     for (int a = 0; a < 3; ++a) {
-        float tNear = (box.lo[a] - r.ray.origin[a]) * r.invDirection[a];
-        float tFar = (box.hi[a] - r.ray.origin[a]) * r.invDirection[a];
-        if (tNear > tFar) std::swap(tNear, tFar);
-        tFar *= kWiden;
+        // A negative direction meets the hi plane first (-0 too: its inverse is -infinity).
+        const bool back = std::signbit(r.invDirection[a]);
+        const float tNear = ((back ? box.hi[a] : box.lo[a]) - r.ray.origin[a]) * r.invDirection[a];
+        const float tFar =
+            ((back ? box.lo[a] : box.hi[a]) - r.ray.origin[a]) * r.invDirection[a] * kWiden;
         t0 = tNear > t0 ? tNear : t0; // NaN: false, t0 stays
         t1 = tFar < t1 ? tFar : t1;
     }

@@ -86,6 +86,10 @@ TEST(Extremes, Task1_ZeroAreaTrianglesAreNeverHit) {
 TEST(Extremes, Task2_RayAlongABoxFace) {
     const Box box{{0, 0, 0}, {1, 1, 1}};
     float t = -1;
+    EXPECT_TRUE(boxEntry(prepareRay(rayFrom({0.5f, -1, 0}, {0.25f, 1, 0})), box, kInfinity, t))
+        << "a ray along the face z = 0 (its z direction 0, its origin's z on the face) missed "
+           "the box: (lo.z - o.z) / d.z is 0 * infinity = NaN, and a NaN must leave the interval "
+           "as it was (std::max(tNear, t0) returns the NaN; write t0 = tNear > t0 ? tNear : t0)";
     EXPECT_TRUE(boxEntry(prepareRay(rayFrom({0, 0.5f, -1}, {0, 0, 1})), box, kInfinity, t))
         << "a ray along the face x = 0 (its x direction 0, its origin's x on the face) missed "
            "the box: (lo.x - o.x) / d.x is 0 * infinity = NaN, and a NaN must leave the interval "

@@ -36,8 +36,13 @@ TEST(Unit, Task1_BothSidesAndTheOpenInterval) {
     Hit h;
     EXPECT_TRUE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, 5}, {0, 0, -2})), kUnit,
                                   kInfinity, h))
-        << "a triangle seen from behind must be hit too: the signs of U, V, W all flip";
+        << "the triangle seen from above (z = 5, looking down) was missed: a triangle seen from "
+           "behind must be hit too, where U, V and W are all negative (§15.4.3)";
     EXPECT_NEAR(h.t, 1.5f, 1e-6f) << "t along a direction of length 2";
+    EXPECT_TRUE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit,
+                                  kInfinity, h))
+        << "the triangle seen from below (z = -1, looking up) was missed: a triangle seen from "
+           "behind must be hit too, where U, V and W are all negative (§15.4.3)";
     EXPECT_FALSE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit, 2.5f,
                                    h))
         << "a hit at t = 3 with tMax = 2.5 must not count";
