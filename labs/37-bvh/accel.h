@@ -31,8 +31,8 @@ struct Ray {
 };
 
 struct Hit {
-    float t = kInfinity; // origin + t * direction is the hit point
-    int triangle = -1;   // index into the Triangles the structure was built from
+    float t = kInfinity;  // origin + t * direction is the hit point
+    int triangle = -1;    // index into the Triangles the structure was built from
     float b1 = 0, b2 = 0; // barycentric weights of p1 and p2; p0's is 1 - b1 - b2
 };
 
@@ -113,12 +113,12 @@ constexpr int kMaxGridCellsPerAxis = 512;
 constexpr float kGridDensity = 2.0f; // cells per triangle, about (§37.7.3)
 
 struct Grid {
-    Box bounds;                   // the triangles' box
-    glm::ivec3 resolution{1};     // cells along x, y, z
-    glm::vec3 cellSize{0.0f};     // bounds.extent() / resolution (0 along an axis of no extent)
-    std::vector<int> cellStart;   // cell c = x + nx (y + ny z) holds the triangles
+    Box bounds;                     // the triangles' box
+    glm::ivec3 resolution{1};       // cells along x, y, z
+    glm::vec3 cellSize{0.0f};       // bounds.extent() / resolution (0 along an axis of no extent)
+    std::vector<int> cellStart;     // cell c = x + nx (y + ny z) holds the triangles
     std::vector<int> cellTriangles; //   cellTriangles[cellStart[c] .. cellStart[c + 1])
-    Triangles triangles;          // a copy of the input
+    Triangles triangles;            // a copy of the input
 };
 // Task 37.4: cells per axis for n triangles in `bounds`: cubic cells, about density * n of them
 // (§37.7.3); an axis the box has no extent along gets one cell.
@@ -139,7 +139,7 @@ struct BvhNode {
     int offset = 0; // inner node: index of its first child (the second is offset + 1);
                     // leaf: index of its first triangle in Bvh::triangles
     glm::vec3 hi{0.0f};
-    int count = 0;  // leaf: how many triangles (at least 1); inner node: 0
+    int count = 0; // leaf: how many triangles (at least 1); inner node: 0
 };
 static_assert(sizeof(BvhNode) == 32);
 
@@ -179,7 +179,6 @@ struct KdTree {
 // Task 37.8: split each node's box at its middle across its longest side.
 KdTree buildKdTree(const Triangles& triangles, int maxLeafSize = 4);
 // Task 37.8: front-to-back, the near side of each plane first.
-std::optional<Hit> traceKdTree(const KdTree& tree, const Ray& ray, Query query,
-                               TraceStats& stats);
+std::optional<Hit> traceKdTree(const KdTree& tree, const Ray& ray, Query query, TraceStats& stats);
 
 } // namespace accel

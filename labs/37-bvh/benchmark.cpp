@@ -160,23 +160,23 @@ int main(int argc, char** argv) {
     }
     KdTree kd;
     const double kdBuild = seconds([&] { kd = buildKdTree(mesh); });
-    rows.push_back(race("kd-tree", kdBuild * 1e3, primary, diffuse, [&](const Ray& r, TraceStats& s) {
-        return traceKdTree(kd, r, Query::Closest, s);
-    }));
+    rows.push_back(
+        race("kd-tree", kdBuild * 1e3, primary, diffuse,
+             [&](const Ray& r, TraceStats& s) { return traceKdTree(kd, r, Query::Closest, s); }));
     Grid grid;
     const double gridBuild = seconds([&] { grid = buildGrid(mesh); });
-    rows.push_back(race("grid", gridBuild * 1e3, primary, diffuse, [&](const Ray& r, TraceStats& s) {
-        return traceGrid(grid, r, Query::Closest, s);
-    }));
+    rows.push_back(
+        race("grid", gridBuild * 1e3, primary, diffuse,
+             [&](const Ray& r, TraceStats& s) { return traceGrid(grid, r, Query::Closest, s); }));
 
-    std::printf("%-8s %9s | %9s %9s %11s %10s | %9s %9s %11s %10s\n", "", "build ms",
-                "primary", "x Embree", "nodes/ray", "tris/ray", "diffuse", "x Embree",
-                "nodes/ray", "tris/ray");
+    std::printf("%-8s %9s | %9s %9s %11s %10s | %9s %9s %11s %10s\n", "", "build ms", "primary",
+                "x Embree", "nodes/ray", "tris/ray", "diffuse", "x Embree", "nodes/ray",
+                "tris/ray");
     for (const Row& r : rows)
         std::printf("%-8s %9.1f | %9.3f %9.2f %11.1f %10.1f | %9.3f %9.2f %11.1f %10.1f\n",
                     r.name.c_str(), r.buildMs, r.primary * 1e-6, r.primary / rows[0].primary,
-                    r.nodes, r.tris, r.diffuse * 1e-6, r.diffuse / rows[0].diffuse,
-                    r.diffuseNodes, r.diffuseTris);
+                    r.nodes, r.tris, r.diffuse * 1e-6, r.diffuse / rows[0].diffuse, r.diffuseNodes,
+                    r.diffuseTris);
     std::printf("\n(Mrays/s; Embree's node and triangle counts are its own and not counted.) "
                 "The BVH's closest hits differ from Embree's on %ld of %zu "
                 "primary rays.\n",

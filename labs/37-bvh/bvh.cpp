@@ -96,8 +96,7 @@ KdTree buildKdTree(const Triangles& triangles, int maxLeafSize) {
 // the near child's part and the far child's; the far part waits on a stack. A leaf's hit beyond
 // its own interval may be beaten in a later leaf: the walk ends only when the next interval
 // starts beyond the closest hit.
-std::optional<Hit> traceKdTree(const KdTree& tree, const Ray& ray, Query query,
-                               TraceStats& stats) {
+std::optional<Hit> traceKdTree(const KdTree& tree, const Ray& ray, Query query, TraceStats& stats) {
     CG_TODO("Task 37.8: near side of each plane first, the far part on a stack");
 }
 

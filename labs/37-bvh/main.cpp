@@ -35,6 +35,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -105,7 +106,8 @@ std::vector<Ray> readRaysFile(const std::string& path) {
         if (w.size() != 6 && w.size() != 8)
             throw cg::InputError(path, number,
                                  "expected 6 numbers (ox oy oz dx dy dz) or 8 (and tMin tMax), "
-                                 "found " + std::to_string(w.size()));
+                                 "found " +
+                                     std::to_string(w.size()));
         double v[8] = {0, 0, 0, 0, 0, 0, 0, 1};
         for (std::size_t k = 0; k < w.size(); ++k)
             v[k] = cg::finiteNumber(w[k], path, number, "", "ox oy oz dx dy dz tMin tMax");
@@ -119,8 +121,8 @@ std::vector<Ray> readRaysFile(const std::string& path) {
             r.tMax = float(v[7]);
             if (!(r.tMin >= 0 && r.tMin < r.tMax))
                 throw cg::InputError(path, number,
-                                     "tMin and tMax must satisfy 0 <= tMin < tMax, found " +
-                                         w[6] + " and " + w[7]);
+                                     "tMin and tMax must satisfy 0 <= tMin < tMax, found " + w[6] +
+                                         " and " + w[7]);
         }
         rays.push_back(r);
     }
@@ -176,7 +178,8 @@ void printSummary(const Triangles& triangles, const BuildOptions& options,
         }
     });
     if (!quiet)
-        std::printf("%zu triangles; %zu camera rays (the list: 256 of them)\n%-8s %10s %10s %10s %8s %12s %12s %10s\n",
+        std::printf("%zu triangles; %zu camera rays (the list: 256 of them)\n%-8s %10s %10s %10s "
+                    "%8s %12s %12s %10s\n",
                     triangles.size(), primary.size(), "", "build ms", "nodes", "references",
                     "agrees", "nodes/ray", "tris/ray", "Mrays/s");
     for (Structure s : kStructures) {
@@ -191,9 +194,8 @@ void printSummary(const Triangles& triangles, const BuildOptions& options,
                          (!h || std::abs(h->t - truth[k]->t) <= 1e-6f * truth[k]->t);
             }
             // The list answers a few hundred of the camera's rays (each tests every triangle).
-            const std::size_t count = s == Structure::List ? std::min<std::size_t>(
-                                                                 primary.size(), 256)
-                                                           : primary.size();
+            const std::size_t count =
+                s == Structure::List ? std::min<std::size_t>(primary.size(), 256) : primary.size();
             TraceStats st;
             const double trace = secondsOf([&] {
                 for (std::size_t k = 0; k < count; ++k)
@@ -235,15 +237,21 @@ void runStudy(const Triangles& triangles, const std::vector<Ray>& primary, const
     }
     const std::vector<Ray> diffuse = diffuseRays(triangles, primary, hits, 7);
     cg::CsvTable csv({"structure", "bins", "max_leaf", "build_ms", "sah_cost", "nodes_per_ray",
-                      "triangles_per_ray", "primary_ns_per_ray", "diffuse_ns_per_ray"});
-    std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> series;
+                      "triangles_per_ray", "diffuse_nodes_per_ray", "diffuse_triangles_per_ray",
+                      "primary_ns_per_ray", "diffuse_ns_per_ray"});
+    struct Series {
+        std::vector<double> build, work, nanoseconds;
+    };
+    std::map<std::string, Series> series;
     auto measure = [&](const std::string& name, int bins, int leaf, const auto& build,
                        const auto& trace, double sah) {
         const double buildS = cg::medianSeconds(3, build);
-        TraceStats st;
+        TraceStats st, sd;
         for (const Ray& r : primary)
             trace(r, st);
-        const double n = double(primary.size());
+        for (const Ray& r : diffuse)
+            trace(r, sd);
+        const double n = double(primary.size()), nd = double(diffuse.size());
         const double primaryS = cg::medianSeconds(3, [&] {
             TraceStats s;
             for (const Ray& r : primary)
@@ -258,54 +266,68 @@ void runStudy(const Triangles& triangles, const std::vector<Ray>& primary, const
         csv.addRow({name, std::to_string(bins), std::to_string(leaf),
                     cg::CsvTable::number(buildS * 1e3), cg::CsvTable::number(sah),
                     cg::CsvTable::number(st.nodesVisited / n),
-                    cg::CsvTable::number(st.trianglesTested / n), cg::CsvTable::number(pns),
+                    cg::CsvTable::number(st.trianglesTested / n),
+                    cg::CsvTable::number(sd.nodesVisited / nd),
+                    cg::CsvTable::number(sd.trianglesTested / nd), cg::CsvTable::number(pns),
                     cg::CsvTable::number(dns)});
         if (!quiet)
             std::printf("%-8s bins %3d leaf %3d: build %8.1f ms, SAH %7.2f, %6.1f nodes and "
                         "%6.1f triangles a ray, %7.0f ns a primary ray, %7.0f ns a diffuse ray\n",
                         name.c_str(), bins, leaf, buildS * 1e3, sah, st.nodesVisited / n,
                         st.trianglesTested / n, pns, dns);
-        return std::pair{buildS * 1e3, dns};
+        return std::tuple{buildS * 1e3, double(sd.nodesVisited + sd.trianglesTested) / nd, dns};
+    };
+    auto record = [&](const std::string& label, const std::tuple<double, double, double>& m) {
+        series[label].build.push_back(std::get<0>(m));
+        series[label].work.push_back(std::get<1>(m));
+        series[label].nanoseconds.push_back(std::get<2>(m));
     };
     for (int leaf : {1, 4, 16}) {
         const std::string label = "BVH, leaves of at most " + std::to_string(leaf);
         for (int bins : {2, 4, 8, 16, 32, 64}) {
             const BuildOptions o{bins, leaf};
             const Bvh bvh = buildBvh(triangles, o);
-            const auto [b, d] = measure(
-                "bvh", bins, leaf, [&] { (void)buildBvh(triangles, o); },
-                [&](const Ray& r, TraceStats& s) { traceBvh(bvh, r, Query::Closest, s); },
-                sahCost(bvh));
-            series[label].first.push_back(b);
-            series[label].second.push_back(d);
+            record(label,
+                   measure(
+                       "bvh", bins, leaf, [&] { (void)buildBvh(triangles, o); },
+                       [&](const Ray& r, TraceStats& s) { traceBvh(bvh, r, Query::Closest, s); },
+                       sahCost(bvh)));
         }
     }
     for (int leaf : {1, 4, 16}) {
         const KdTree kd = buildKdTree(triangles, leaf);
-        const auto [b, d] = measure(
-            "kd-tree", 0, leaf, [&] { (void)buildKdTree(triangles, leaf); },
-            [&](const Ray& r, TraceStats& s) { traceKdTree(kd, r, Query::Closest, s); }, 0);
-        series["kd-tree, leaves of 1, 4, 16"].first.push_back(b);
-        series["kd-tree, leaves of 1, 4, 16"].second.push_back(d);
+        record("kd-tree, leaves of 1, 4, 16",
+               measure(
+                   "kd-tree", 0, leaf, [&] { (void)buildKdTree(triangles, leaf); },
+                   [&](const Ray& r, TraceStats& s) { traceKdTree(kd, r, Query::Closest, s); }, 0));
     }
     for (float density : {0.5f, 2.0f, 8.0f}) {
         const Grid grid = buildGrid(triangles, density);
-        const auto [b, d] = measure(
-            "grid", 0, 0, [&] { (void)buildGrid(triangles, density); },
-            [&](const Ray& r, TraceStats& s) { traceGrid(grid, r, Query::Closest, s); }, 0);
-        series["grid, 0.5, 2, 8 cells a triangle"].first.push_back(b);
-        series["grid, 0.5, 2, 8 cells a triangle"].second.push_back(d);
+        record("grid, 0.5, 2, 8 cells a triangle",
+               measure(
+                   "grid", 0, 0, [&] { (void)buildGrid(triangles, density); },
+                   [&](const Ray& r, TraceStats& s) { traceGrid(grid, r, Query::Closest, s); }, 0));
     }
-    cg::LogLogPlot plot("Build time against trace time, " + std::to_string(triangles.size()) +
-                            " triangles (bins 2 to 64 along each BVH line)",
-                        "build time (ms, median of 3)",
+    // The work per ray is counted, the same at every run; the time is the machine's.
+    cg::LogLogPlot plot("Build time against work per ray, " + std::to_string(triangles.size()) +
+                            " triangles",
+                        "build time (ms, median of 3; BVH lines: 2 to 64 bins)",
+                        "nodes + triangles per diffuse ray");
+    cg::LogLogPlot time("Build time against trace time, " + std::to_string(triangles.size()) +
+                            " triangles",
+                        "build time (ms, median of 3; BVH lines: 2 to 64 bins)",
                         "time per diffuse ray (ns, median of 3)");
-    for (const auto& [name, xy] : series)
-        plot.add(name, xy.first, xy.second);
+    for (const auto& [name, xy] : series) {
+        plot.add(name, xy.build, xy.work);
+        time.add(name, xy.build, xy.nanoseconds);
+    }
     plot.setLegendCorner(cg::Corner::TopRight);
+    time.setLegendCorner(cg::Corner::TopRight);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    time.savePng((out / "study_time.png").string(), 800, 560);
+    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
+                (out / "study.png").c_str(), (out / "study_time.png").c_str());
 }
 
 } // namespace
@@ -334,8 +356,8 @@ int main(int argc, char** argv) {
     app.add_option("--rays", raysFile, "Rays file: \"ox oy oz dx dy dz [tMin tMax]\" a line");
 
     return cg::runMain(app, argc, argv, [&] {
-        const std::vector<Ray> rays = raysFile.empty() ? std::vector<Ray>{}
-                                                       : readRaysFile(raysFile);
+        const std::vector<Ray> rays =
+            raysFile.empty() ? std::vector<Ray>{} : readRaysFile(raysFile);
         cg::TaskSurvey tasks = surveyBvhTasks();
         const Triangles mesh = bumpySphere(triangles);
         const cg::Camera camera = sphereCamera();
@@ -358,8 +380,8 @@ int main(int argc, char** argv) {
             const std::string name =
                 s == Structure::Bvh ? "heatmap.png" : "heatmap_" + structureName(s) + ".png";
             if (tasks.attempt(name, [&] {
-                    picture = heatMap(*makeQuery(s, mesh, options), camera, flags.width,
-                                      flags.height);
+                    picture =
+                        heatMap(*makeQuery(s, mesh, options), camera, flags.width, flags.height);
                 }))
                 write(picture, name);
         }
@@ -387,8 +409,8 @@ int main(int argc, char** argv) {
                         bool changed = false;
                         for (Structure s : {Structure::Grid, Structure::Bvh, Structure::KdTree})
                             if (tasks.written(tasksFor(s)))
-                                changed |= ImGui::RadioButton(structureName(s).c_str(), &pick,
-                                                              int(s));
+                                changed |=
+                                    ImGui::RadioButton(structureName(s).c_str(), &pick, int(s));
                         changed |= ImGui::SliderInt("bins", &options.bins, 2, 64);
                         changed |= ImGui::SliderInt("leaf size", &options.maxLeafSize, 1, 32);
                         ImGui::Text("%.1f work per pixel on average; white: %.0f or more", mean,
@@ -398,7 +420,8 @@ int main(int argc, char** argv) {
             }
         }
         if (flags.study)
-            tasks.attempt("study.csv and study.png", [&] { runStudy(mesh, primary, out, flags.quiet); });
+            tasks.attempt("study.csv, study.png and study_time.png",
+                          [&] { runStudy(mesh, primary, out, flags.quiet); });
         tasks.finish();
     });
 }

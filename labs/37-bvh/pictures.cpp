@@ -8,8 +8,8 @@
 
 namespace accel {
 
-cg::Image shadedPicture(const RayQuery& query, const Triangles& triangles,
-                        const cg::Camera& camera, int width, int height) {
+cg::Image shadedPicture(const RayQuery& query, const Triangles& triangles, const cg::Camera& camera,
+                        int width, int height) {
     const std::vector<Ray> rays = primaryRays(camera, width, height);
     cg::Image image(width, height, 3, 1.0f);
     const glm::vec3 albedo(0.80f, 0.62f, 0.42f);

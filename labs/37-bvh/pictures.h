@@ -10,8 +10,8 @@ namespace accel {
 
 // Each pixel's closest hit, shaded by |cos| between the ray and the triangle's normal (0.15
 // ambient); white where nothing is hit. Depends only on which triangle each ray hits.
-cg::Image shadedPicture(const RayQuery& query, const Triangles& triangles,
-                        const cg::Camera& camera, int width, int height);
+cg::Image shadedPicture(const RayQuery& query, const Triangles& triangles, const cg::Camera& camera,
+                        int width, int height);
 
 // Nodes (or cells) visited plus triangles tested by each pixel's closest-hit query, on a fixed
 // ramp: black 0, blue, red, yellow, white at kHeatMax and above. Its mean is `meanWork`.

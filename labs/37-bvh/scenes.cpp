@@ -54,7 +54,7 @@ std::vector<Ray> randomRays(int n, const Box& from, const Box& to, std::uint64_t
     while (int(rays.size()) < n) {
         Ray r;
         r.origin = in(from);
-        const glm::vec3 d = in(to) - r.origin;
+        const glm::vec3 d = in(to)-r.origin;
         if (glm::length(d) == 0.0f) continue;
         r.direction = glm::normalize(d);
         rays.push_back(r);
@@ -98,8 +98,8 @@ std::vector<Ray> diffuseRays(const Triangles& triangles, const std::vector<Ray>&
         // A frame around n, then a cosine-weighted direction (Malley's method).
         const glm::vec3 a = std::abs(n.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
         const glm::vec3 s = glm::normalize(glm::cross(a, n)), tt = glm::cross(n, s);
-        const float r = std::sqrt(rng.uniform()), phi = 2.0f * std::numbers::pi_v<float> *
-                                                        rng.uniform();
+        const float r = std::sqrt(rng.uniform()),
+                    phi = 2.0f * std::numbers::pi_v<float> * rng.uniform();
         const float z = std::sqrt(std::max(0.0f, 1.0f - r * r));
         Ray b;
         b.origin = primary[k].origin + hits[k]->t * primary[k].direction;

@@ -164,8 +164,9 @@ Grid buildGrid(const Triangles& triangles, float density) {
             for (int z = c0.z; z <= c1.z; ++z)
                 for (int y = c0.y; y <= c1.y; ++y)
                     for (int x = c0.x; x <= c1.x; ++x) {
-                        const std::size_t c = std::size_t(x) + std::size_t(n.x) *
-                                              (std::size_t(y) + std::size_t(n.y) * std::size_t(z));
+                        const std::size_t c =
+                            std::size_t(x) +
+                            std::size_t(n.x) * (std::size_t(y) + std::size_t(n.y) * std::size_t(z));
                         if (pass == 0)
                             ++g.cellStart[c + 1];
                         else
@@ -195,9 +196,9 @@ std::optional<Hit> traceGrid(const Grid& grid, const Ray& ray, Query query, Trac
     const glm::vec3 p = ray.origin + tEnter * ray.direction;
     for (int a = 0; a < 3; ++a) {
         const float size = grid.cellSize[a];
-        cell[a] = size > 0 ? std::clamp(int(std::floor((p[a] - grid.bounds.lo[a]) / size)), 0,
-                                        n[a] - 1)
-                           : 0;
+        cell[a] = size > 0
+                      ? std::clamp(int(std::floor((p[a] - grid.bounds.lo[a]) / size)), 0, n[a] - 1)
+                      : 0;
         const float d = ray.direction[a];
         if (d > 0) {
             step[a] = 1;
@@ -217,9 +218,9 @@ std::optional<Hit> traceGrid(const Grid& grid, const Ray& ray, Query query, Trac
     float tMax = ray.tMax;
     for (;;) {
         ++stats.nodesVisited;
-        const std::size_t c = std::size_t(cell.x) +
-                              std::size_t(n.x) * (std::size_t(cell.y) + std::size_t(n.y) *
-                                                                            std::size_t(cell.z));
+        const std::size_t c =
+            std::size_t(cell.x) +
+            std::size_t(n.x) * (std::size_t(cell.y) + std::size_t(n.y) * std::size_t(cell.z));
         for (int k = grid.cellStart[c]; k < grid.cellStart[c + 1]; ++k) {
             const int i = grid.cellTriangles[std::size_t(k)];
             Hit h;
@@ -259,7 +260,8 @@ Bvh buildBvh(const Triangles& triangles, const BuildOptions& options) {
     struct BuildItem { // one node's share: triangles [begin, end) of the working order
         int node, begin, end, depth;
     };
-    std::vector<Box> binBox(static_cast<std::size_t>(bins)), rightBox(static_cast<std::size_t>(bins));
+    std::vector<Box> binBox(static_cast<std::size_t>(bins)),
+        rightBox(static_cast<std::size_t>(bins));
     std::vector<int> binCount(static_cast<std::size_t>(bins));
     bvh.nodes.reserve(std::size_t(2 * count));
     bvh.nodes.emplace_back();
@@ -334,9 +336,9 @@ Bvh buildBvh(const Triangles& triangles, const BuildOptions& options) {
             const float lo = centres.lo[bestAxis];
             const float extent = centres.hi[bestAxis] - lo;
             auto inLeft = [&](int i) {
-                const int b = std::min(
-                    bins - 1,
-                    int(float(bins) * (centroid[std::size_t(i)][bestAxis] - lo) / extent));
+                const int b =
+                    std::min(bins - 1,
+                             int(float(bins) * (centroid[std::size_t(i)][bestAxis] - lo) / extent));
                 return b <= bestBin;
             };
             mid = int(std::stable_partition(order.begin() + item.begin, order.begin() + item.end,
@@ -399,8 +401,7 @@ std::optional<Hit> traceBvh(const Bvh& bvh, const Ray& ray, Query query, TraceSt
             const bool hit1 = enters(bvh.nodes[std::size_t(node.offset) + 1], t1);
             if (hit0 && hit1) {
                 const bool firstNearer = t0 <= t1;
-                stack[top++] = {firstNearer ? node.offset + 1 : node.offset,
-                                firstNearer ? t1 : t0};
+                stack[top++] = {firstNearer ? node.offset + 1 : node.offset, firstNearer ? t1 : t0};
                 index = firstNearer ? node.offset : node.offset + 1;
                 continue;
             }
@@ -489,8 +490,7 @@ KdTree buildKdTree(const Triangles& triangles, int maxLeafSize) {
 // the near child's part and the far child's; the far part waits on a stack. A leaf's hit beyond
 // its own interval may be beaten in a later leaf: the walk ends only when the next interval
 // starts beyond the closest hit.
-std::optional<Hit> traceKdTree(const KdTree& tree, const Ray& ray, Query query,
-                               TraceStats& stats) {
+std::optional<Hit> traceKdTree(const KdTree& tree, const Ray& ray, Query query, TraceStats& stats) {
     if (tree.triangles.empty()) return std::nullopt;
     const PreparedRay r = prepareRay(ray);
     float t0, tMax = ray.tMax;

@@ -26,8 +26,8 @@ void expectAllAgree(const Triangles& t, const std::vector<Ray>& rays, const std:
         const Agreement a = agreeWithBruteForce(*q, t, rays);
         EXPECT_EQ(a.closestWrong + a.anyWrong, 0)
             << structureName(s) << ", " << what << ": " << a.closestWrong << " closest and "
-            << a.anyWrong << " any-hit answers wrong of " << rays.size() << "; the first: "
-            << a.first;
+            << a.anyWrong << " any-hit answers wrong of " << rays.size()
+            << "; the first: " << a.first;
     }
 }
 
@@ -68,12 +68,14 @@ TEST(Extremes, Task1_WatertightOnSharedEdges) {
 // Guards against NaN from 0 / 0 in a triangle of zero area (collinear corners, or one point).
 TEST(Extremes, Task1_ZeroAreaTrianglesAreNeverHit) {
     Hit h;
-    const Triangle line = {{0, 0, 1}, {1, 1, 1}, {2, 2, 1}}, point = {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}};
+    const Triangle line = {{0, 0, 1}, {1, 1, 1}, {2, 2, 1}},
+                   point = {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}};
     for (const Ray& r : {rayFrom({1, 1, 0}, {0, 0, 1}), rayFrom({0.5f, 0.5f, 0}, {0, 0, 1}),
                          rayFrom({-1, -1, 1}, {1, 1, 0})}) {
         EXPECT_FALSE(intersectTriangle(prepareRay(r), line, kInfinity, h))
-            << describe(r) << " hits a triangle of collinear corners: det = U + V + W = 0 is a "
-                              "miss";
+            << describe(r)
+            << " hits a triangle of collinear corners: det = U + V + W = 0 is a "
+               "miss";
         EXPECT_FALSE(intersectTriangle(prepareRay(r), point, kInfinity, h))
             << describe(r) << " hits a triangle that is a single point";
     }
@@ -205,8 +207,10 @@ TEST(Extremes, Task7_AxisParallelRays) {
     for (std::size_t k = 0; k < base.size(); ++k) {
         glm::vec3 d = base[k].direction;
         const int pattern = int(k % 6);
-        if (pattern < 3) d[pattern] = 0; // one component 0
-        else d[(pattern + 1) % 3] = d[(pattern + 2) % 3] = 0; // two components 0
+        if (pattern < 3)
+            d[pattern] = 0; // one component 0
+        else
+            d[(pattern + 1) % 3] = d[(pattern + 2) % 3] = 0; // two components 0
         if (d == glm::vec3(0.0f)) continue;
         rays.push_back(rayFrom(base[k].origin, d));
     }
@@ -222,15 +226,15 @@ TEST(Extremes, Task8_HundredThousandTrianglesInOnePoint) {
     const KdTree tree = buildKdTree(t);
     EXPECT_LE(tree.leafTriangles.size(), 2 * t.size())
         << "a kd-tree of 10^5 triangles in one point holds " << tree.leafTriangles.size()
-        << " references: stop splitting when the plane separates nothing (every triangle on both sides)";
+        << " references: stop splitting when the plane separates nothing (every triangle on both "
+           "sides)";
     TraceStats s;
     EXPECT_FALSE(traceKdTree(tree, rayFrom({1, 2, 0}, {0, 0, 1}), Query::Closest, s));
 }
 
 TEST(Extremes, Task8_EmptyKdTree) {
     TraceStats s;
-    EXPECT_FALSE(
-        traceKdTree(buildKdTree({}), rayFrom({0, 0, 0}, {0, 0, 1}), Query::Closest, s));
+    EXPECT_FALSE(traceKdTree(buildKdTree({}), rayFrom({0, 0, 0}, {0, 0, 1}), Query::Closest, s));
 }
 
 // ---- Bad input to the driver -------------------------------------------------------------------

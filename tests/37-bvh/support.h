@@ -121,8 +121,8 @@ inline std::string describe(const Ray& r) {
     std::ostringstream s;
     s.precision(9);
     s << "ray from (" << r.origin.x << ", " << r.origin.y << ", " << r.origin.z << ") along ("
-      << r.direction.x << ", " << r.direction.y << ", " << r.direction.z << "), t in ("
-      << r.tMin << ", " << r.tMax << ")";
+      << r.direction.x << ", " << r.direction.y << ", " << r.direction.z << "), t in (" << r.tMin
+      << ", " << r.tMax << ")";
     return s.str();
 }
 
@@ -137,23 +137,22 @@ inline std::string closestProblem(const Triangles& triangles, const Ray& ray,
         return describe(ray) + ": misses, but triangle " + std::to_string(want->triangle) +
                " is hit at t = " + std::to_string(want->t);
     if (!want && got)
-        return describe(ray) + ": hits triangle " + std::to_string(got->triangle) + " at t = " +
-               std::to_string(got->t) + ", but the brute force finds nothing";
+        return describe(ray) + ": hits triangle " + std::to_string(got->triangle) +
+               " at t = " + std::to_string(got->t) + ", but the brute force finds nothing";
     if (got->triangle < 0 || got->triangle >= int(triangles.size()))
-        return describe(ray) + ": hit names triangle " + std::to_string(got->triangle) +
-               " of " + std::to_string(triangles.size());
+        return describe(ray) + ": hit names triangle " + std::to_string(got->triangle) + " of " +
+               std::to_string(triangles.size());
     Hit own;
-    const bool hits = intersectTriangle(prepareRay(ray), triangles[std::size_t(got->triangle)],
-                                        ray.tMax, own);
+    const bool hits =
+        intersectTriangle(prepareRay(ray), triangles[std::size_t(got->triangle)], ray.tMax, own);
     if (!hits || own.t != got->t || own.b1 != got->b1 || own.b2 != got->b2)
         return describe(ray) + ": reports triangle " + std::to_string(got->triangle) +
                " at t = " + std::to_string(got->t) +
                ", which intersectTriangle does not give for that triangle";
     if (std::abs(got->t - want->t) > 1e-6f * want->t)
-        return describe(ray) + ": closest hit at t = " + std::to_string(got->t) +
-               " (triangle " + std::to_string(got->triangle) + "), but triangle " +
-               std::to_string(want->triangle) + " is hit nearer, at t = " +
-               std::to_string(want->t);
+        return describe(ray) + ": closest hit at t = " + std::to_string(got->t) + " (triangle " +
+               std::to_string(got->triangle) + "), but triangle " + std::to_string(want->triangle) +
+               " is hit nearer, at t = " + std::to_string(want->t);
     return "";
 }
 
@@ -176,8 +175,9 @@ inline Agreement agreeWithBruteForce(const RayQuery& q, const Triangles& triangl
         if (any != bruteForce(triangles, r).has_value()) {
             ++a.anyWrong;
             if (a.first.empty())
-                a.first = "any hit: " + describe(r) + (any ? ": says yes, but nothing is hit"
-                                                           : ": says no, but a triangle is hit");
+                a.first =
+                    "any hit: " + describe(r) +
+                    (any ? ": says yes, but nothing is hit" : ": says no, but a triangle is hit");
         }
     }
     return a;
@@ -218,8 +218,8 @@ inline double optimalSahCost(const Triangles& t) {
         for (unsigned l = (s - 1) & s; l > 0; l = (l - 1) & s) {
             if (!(l & low)) continue;
             const unsigned r = s ^ l;
-            const double c = double(kTraversalCost) +
-                             (area[l] * cost[l] + area[r] * cost[r]) / area[s];
+            const double c =
+                double(kTraversalCost) + (area[l] * cost[l] + area[r] * cost[r]) / area[s];
             best = std::min(best, c);
         }
         cost[s] = best;

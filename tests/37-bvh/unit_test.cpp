@@ -24,8 +24,8 @@ const Triangle kUnit = {{0, 0, 2}, {1, 0, 2}, {0, 1, 2}};
 // The ray (0.2, 0.3, -1) + t (0, 0, 1) meets z = 2 at t = 3, at the point 0.2 p1 + 0.3 p2 + 0.5 p0.
 TEST(Unit, Task1_HitsAKnownTriangle) {
     Hit h;
-    ASSERT_TRUE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit,
-                                  kInfinity, h))
+    ASSERT_TRUE(
+        intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit, kInfinity, h))
         << "a ray straight through the middle of a triangle missed it (§15.4.3)";
     EXPECT_NEAR(h.t, 3.0f, 1e-6f) << "t is the distance along the direction (§15.4.3)";
     EXPECT_NEAR(h.b1, 0.2f, 1e-6f) << "b1 is p1's barycentric weight: V / (U + V + W)";
@@ -34,26 +34,26 @@ TEST(Unit, Task1_HitsAKnownTriangle) {
 
 TEST(Unit, Task1_BothSidesAndTheOpenInterval) {
     Hit h;
-    EXPECT_TRUE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, 5}, {0, 0, -2})), kUnit,
-                                  kInfinity, h))
+    EXPECT_TRUE(
+        intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, 5}, {0, 0, -2})), kUnit, kInfinity, h))
         << "the triangle seen from above (z = 5, looking down) was missed: a triangle seen from "
            "behind must be hit too, where U, V and W are all negative (§15.4.3)";
     EXPECT_NEAR(h.t, 1.5f, 1e-6f) << "t along a direction of length 2";
-    EXPECT_TRUE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit,
-                                  kInfinity, h))
+    EXPECT_TRUE(
+        intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit, kInfinity, h))
         << "the triangle seen from below (z = -1, looking up) was missed: a triangle seen from "
            "behind must be hit too, where U, V and W are all negative (§15.4.3)";
-    EXPECT_FALSE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit, 2.5f,
-                                   h))
+    EXPECT_FALSE(
+        intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1})), kUnit, 2.5f, h))
         << "a hit at t = 3 with tMax = 2.5 must not count";
     EXPECT_FALSE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, -1}, {0, 0, 1}, 3.5f)), kUnit,
                                    kInfinity, h))
         << "a hit at t = 3 with tMin = 3.5 must not count";
-    EXPECT_FALSE(intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, 3}, {0, 0, 1})), kUnit,
-                                   kInfinity, h))
+    EXPECT_FALSE(
+        intersectTriangle(prepareRay(rayFrom({0.2f, 0.3f, 3}, {0, 0, 1})), kUnit, kInfinity, h))
         << "a triangle behind the origin (t < 0) must not count";
-    EXPECT_FALSE(intersectTriangle(prepareRay(rayFrom({0.8f, 0.8f, -1}, {0, 0, 1})), kUnit,
-                                   kInfinity, h))
+    EXPECT_FALSE(
+        intersectTriangle(prepareRay(rayFrom({0.8f, 0.8f, -1}, {0, 0, 1})), kUnit, kInfinity, h))
         << "the point (0.8, 0.8) is outside the triangle's long edge";
 }
 
@@ -74,12 +74,12 @@ TEST(Unit, Task1_MatchesEmbree) {
                                      std::abs(mine->b2 - theirs->b2) <= 1e-4f));
         if (!same && ++differ == 1)
             first = describe(r) + ": yours " +
-                    (mine ? "triangle " + std::to_string(mine->triangle) + " at t = " +
-                                std::to_string(mine->t)
+                    (mine ? "triangle " + std::to_string(mine->triangle) +
+                                " at t = " + std::to_string(mine->t)
                           : std::string("no hit")) +
                     ", Embree's " +
-                    (theirs ? "triangle " + std::to_string(theirs->triangle) + " at t = " +
-                                  std::to_string(theirs->t)
+                    (theirs ? "triangle " + std::to_string(theirs->triangle) +
+                                  " at t = " + std::to_string(theirs->t)
                             : std::string("no hit"));
     }
     EXPECT_LE(differ, 3) << differ << " of " << rays.size()
@@ -116,7 +116,8 @@ TEST(Unit, Task2_SlabEntry) {
 TEST(Unit, Task3_ListClosestIsTheNearest) {
     const Triangles t = stack(20);
     TraceStats s;
-    const std::optional<Hit> h = traceList(t, rayFrom({0.1f, 0.2f, 0}, {0, 0, 1}), Query::Closest, s);
+    const std::optional<Hit> h =
+        traceList(t, rayFrom({0.1f, 0.2f, 0}, {0, 0, 1}), Query::Closest, s);
     ASSERT_TRUE(h) << "twenty squares in front of the ray, and no hit";
     EXPECT_EQ(h->t, 1.0f) << "the closest hit is the square at z = 1: keep the least t, and test "
                              "each later triangle only up to it (§37.2.1)";
@@ -175,8 +176,7 @@ TEST(Unit, Task4_GridResolutionOfFlatScenes) {
 TEST(Unit, Task4_GridListsEveryOverlap) {
     const Triangles soup = randomTriangles(100, 0.3f, 5);
     const Grid g = buildGrid(soup);
-    ASSERT_EQ(g.cellStart.size(),
-              std::size_t(g.resolution.x) * g.resolution.y * g.resolution.z + 1)
+    ASSERT_EQ(g.cellStart.size(), std::size_t(g.resolution.x) * g.resolution.y * g.resolution.z + 1)
         << "cellStart has one entry per cell and one more (§37.7.1)";
     ASSERT_EQ(std::size_t(g.cellStart.back()), g.cellTriangles.size());
     // Each corner of each triangle lies in a cell that must list it.
@@ -213,8 +213,8 @@ TEST(Unit, Task5_GridWalksOnlyTheCellsTheRayCrosses) {
     TraceStats s;
     traceGrid(g, rayFrom({-2, 0.013f, 0.021f}, {1, 0, 0}, 0, kInfinity), Query::Closest, s);
     EXPECT_LE(s.nodesVisited, g.resolution.x)
-        << "a ray along x crosses at most " << g.resolution.x << " cells, but "
-        << s.nodesVisited << " were entered: step across one wall at a time (§37.7.2)";
+        << "a ray along x crosses at most " << g.resolution.x << " cells, but " << s.nodesVisited
+        << " were entered: step across one wall at a time (§37.7.2)";
 }
 
 // ---- Task 37.6 ---------------------------------------------------------------------------------
