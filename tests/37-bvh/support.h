@@ -103,18 +103,21 @@ private:
 // Every triangle through your intersectTriangle (Task 37.1), the closest kept: what each
 // structure must reproduce, triangle for triangle.
 inline std::optional<Hit> bruteForce(const Triangles& triangles, const Ray& ray) {
+    // All the hits in (tMin, tMax), then the one of least t (the first listed of equal ones).
     const PreparedRay r = prepareRay(ray);
-    std::optional<Hit> best;
-    float tMax = ray.tMax;
-    for (std::size_t i = 0; i < triangles.size(); ++i) {
+    std::vector<Hit> hits;
+    int index = 0;
+    for (const Triangle& triangle : triangles) {
         Hit h;
-        if (intersectTriangle(r, triangles[i], tMax, h)) {
-            h.triangle = int(i);
-            best = h;
-            tMax = h.t;
+        if (intersectTriangle(r, triangle, ray.tMax, h)) {
+            h.triangle = index;
+            hits.push_back(h);
         }
+        ++index;
     }
-    return best;
+    if (hits.empty()) return std::nullopt;
+    return *std::min_element(hits.begin(), hits.end(),
+                             [](const Hit& a, const Hit& b) { return a.t < b.t; });
 }
 
 inline std::string describe(const Ray& r) {

@@ -246,14 +246,15 @@ std::string bvhProblem(const Bvh& bvh, std::size_t n, int maxLeaf) {
         if (node.count > 0) {
             if (node.count > maxLeaf && it.depth < kMaxBvhDepth - 1) {
                 bool sameCentroid = true;
-                for (int k = node.offset; k < node.offset + node.count; ++k)
-                    sameCentroid &= centroidOf(bvh.triangles[std::size_t(k)]) ==
+                for (int k = 1; k < node.count; ++k)
+                    sameCentroid &= centroidOf(bvh.triangles[std::size_t(node.offset + k)]) ==
                                     centroidOf(bvh.triangles[std::size_t(node.offset)]);
                 if (!sameCentroid)
                     return "a leaf of " + std::to_string(node.count) +
                            " triangles, more than maxLeafSize " + std::to_string(maxLeaf);
             }
-            for (int k = node.offset; k < node.offset + node.count; ++k) {
+            for (int j = 0; j < node.count; ++j) {
+                const int k = node.offset + j;
                 if (k < 0 || std::size_t(k) >= n) return "a leaf reaches past the triangles";
                 ++referenced[std::size_t(k)];
                 const Box t = boxOf(bvh.triangles[std::size_t(k)]);
