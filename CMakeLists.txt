@@ -421,6 +421,42 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/35-dynamics)
         PICTURE particles.png)
 endif()
 
+# Lab 38's binned rasterizer is held to lab 15's rasterizer, pixel for pixel: the triangle
+# each pixel shows, made by lab 15's SOLUTION (target lab15_solution) on lab 38's scenes and
+# committed as tests/38-gpu-architecture/lab15/*.ids, so that lab 38's tests carry no
+# rasterizer of their own (tests/38-gpu-architecture/lab15/README.md). The tool is an
+# instructor's, built only where solutions/ is; the check below fails when a committed file
+# no longer matches what lab 15's solution makes.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/38-gpu-architecture)
+    cg_add_lab(38-gpu-architecture
+        TITLE   "Modern graphics hardware: binned rasterization in quads, texture caches, divergence, deferred shading"
+        HEADER  gpu.h
+        STUDENT gpu.cpp
+        GIVEN   scene.cpp render.cpp study.cpp
+        BENCHMARK benchmark.cpp
+        PICTURE ids.png)
+    if(TARGET lab15_solution)
+        set(lab38_tests ${CMAKE_SOURCE_DIR}/tests/38-gpu-architecture)
+        add_executable(lab38_lab15_ids ${lab38_tests}/lab15/lab15_ids.cpp
+                       ${CMAKE_SOURCE_DIR}/labs/38-gpu-architecture/scene.cpp)
+        target_include_directories(lab38_lab15_ids PRIVATE
+                                   ${CMAKE_SOURCE_DIR}/labs/15-raycast-raster
+                                   ${CMAKE_SOURCE_DIR}/labs/38-gpu-architecture)
+        target_link_libraries(lab38_lab15_ids PRIVATE lab15_solution cg)
+        set_target_properties(lab38_lab15_ids PROPERTIES OUTPUT_NAME 38-lab15-ids
+                              RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+        file(GLOB lab38_scenes CONFIGURE_DEPENDS ${lab38_tests}/scenes/*.txt)
+        file(GLOB lab38_hidden_scenes CONFIGURE_DEPENDS ${lab38_tests}/hidden/scenes/*.txt)
+        add_test(NAME meta.38-gpu-architecture.lab15_ids_reproduced
+                 COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:lab38_lab15_ids>
+                         -DWORK=${CMAKE_BINARY_DIR}/test-output/38-gpu-architecture/lab15-ids
+                         -DTESTS=${lab38_tests}
+                         -P ${lab38_tests}/lab15/Reproduce.cmake)
+        set_tests_properties(meta.38-gpu-architecture.lab15_ids_reproduced PROPERTIES
+                             LABELS "38-gpu-architecture;meta" TIMEOUT 120)
+    endif()
+endif()
+
 cg_write_lab_manifest()
 
 # A driver copied out of the build's bin/ cannot find the kit (cg-source-root.txt is beside it):
