@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
             save(idPicture(*frame), "ids.png");
             const QuadStats& s = frame->stats;
             std::printf("%zu triangles, %dx%d in %d tiles of %d: %lld quads, %lld covered "
-                        "lanes, %lld helper lanes (%.1f%% of the lanes run)\n",
+                        "lanes, %lld helper lanes (%.1f%% of the lanes that run are helpers)\n",
                         scene.triangles.size(), scene.width, scene.height,
                         int(frame->bins.tiles.size()), tile, (long long)s.quads,
                         (long long)s.covered, (long long)s.helpers,
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
                         hitRate(Layout::Morton, walk, 256, c));
         });
         tasks.attempt("divergence", [&] {
-            for (int cell : {2, 8}) {
+            for (int cell : {2, 16}) {
                 const DivergenceStats d = runBranch(checkerBranch(256, 256, cell, 16), 32, 20, 20);
                 std::printf("a branch on a checker of %d-pixel cells, 32 lanes: %.1f%% of the "
                             "lanes busy\n",

@@ -37,7 +37,7 @@ BinnedFrame rasterizeBinned(const std::vector<TriangleSetup>& setups, int width,
     f.buffers = FrameBuffers(width, height);
     f.bins = binTriangles(setups, width, height, tileSize);
     const long tiles = long(f.bins.tiles.size());
-    std::vector<QuadStats> perTile(size_t(tiles));
+    std::vector<QuadStats> perTile(static_cast<size_t>(tiles));
     // Each tile writes only its own pixels: the threads never share one.
     cg::parallelFor(0, tiles, [&](long t) {
         rasterizeTile(f.bins, int(t), setups, f.buffers, perTile[size_t(t)]);

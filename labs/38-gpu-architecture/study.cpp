@@ -116,8 +116,7 @@ void runStudies(const std::string& outDir, bool quiet) {
                             1e3 * s, double(bytes) / 1024.0);
         }
         csv.save((out / "study.csv").string());
-        cg::LogLogPlot plot("Binned rasterizer: tile size against time and memory (512x384, "
-                            "3000 triangles, 1 thread)",
+        cg::LogLogPlot plot("Tile side against time and memory (3000 triangles, 1 thread)",
                             "tile side, pixels", "milliseconds; KiB");
         plot.add("time, ms (median of 5)", sizes, ms);
         plot.add("memory, KiB", sizes, kib);
@@ -128,8 +127,7 @@ void runStudies(const std::string& outDir, bool quiet) {
     {
         const int texture = 256;
         cg::CsvTable csv({"layout", "degrees", "cache_bytes", "ways", "hit_rate"});
-        cg::LogLogPlot plot("Texture cache misses: a texture turned 30 degrees, 64-byte lines, "
-                            "4-way",
+        cg::LogLogPlot plot("Texture misses: a texture turned 30 degrees, 4-way, 64-byte lines",
                             "cache size, bytes", "miss rate");
         const char* names[] = {"linear", "tiled 4x4", "Morton"};
         for (int l = 0; l < 3; ++l) {

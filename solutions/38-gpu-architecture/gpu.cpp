@@ -82,44 +82,87 @@ Bins binTriangles(const std::vector<TriangleSetup>& triangles, int width, int he
 // the image is never covered. The edge equations step by a along a row and b down a column.
 void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>& triangles,
                    FrameBuffers& buffers, QuadStats& stats, FragmentSink* sink) {
+    // For speed, the quads of a row pair are counted, not visited one by one: a triangle is
+    // convex, so the centres it covers in one pixel row form one span [l, r], where each edge's
+    // a i + (b j + c) >= 0 bounds i from one side; a row's span touches the quads (l - qx0) / 2
+    // to (r - qx0) / 2, and a quad counts once when both rows of it touch it.
     const int size = bins.tileSize;
     const int tx0 = (tile % bins.tilesX) * size, ty0 = (tile / bins.tilesX) * size;
     const int tx1 = std::min(tx0 + size, bins.width) - 1, ty1 = std::min(ty0 + size, bins.height) - 1;
-    const int width = buffers.width, height = buffers.height;
+    const int width = buffers.width;
+    float* depth = buffers.depth.data();
+    int32_t* ids = buffers.triangle.data();
     for (const int32_t id : bins.tiles[size_t(tile)]) {
         const TriangleSetup& s = triangles[size_t(id)];
         const int x0 = std::max(s.x0, tx0), x1 = std::min(s.x1, tx1);
         const int y0 = std::max(s.y0, ty0), y1 = std::min(s.y1, ty1);
         if (x0 > x1 || y0 > y1) continue;
         const int qx0 = x0 & ~1, qy0 = y0 & ~1; // the quads' grid is the screen's, not the box's
-        const EdgeEquation &e0 = s.edge[0], &e1 = s.edge[1], &e2 = s.edge[2];
-        for (int qy = qy0; qy <= y1; qy += 2) {
-            int64_t w0 = e0.at(qx0, qy), w1 = e1.at(qx0, qy), w2 = e2.at(qx0, qy);
-            for (int qx = qx0; qx <= x1; qx += 2) {
-                // Lanes 0..3: (qx, qy), (qx + 1, qy), (qx, qy + 1), (qx + 1, qy + 1).
-                const int64_t l0[4] = {w0, w0 + e0.a, w0 + e0.b, w0 + e0.a + e0.b};
-                const int64_t l1[4] = {w1, w1 + e1.a, w1 + e1.b, w1 + e1.a + e1.b};
-                const int64_t l2[4] = {w2, w2 + e2.a, w2 + e2.b, w2 + e2.a + e2.b};
-                unsigned mask = 0;
-                for (int lane = 0; lane < 4; ++lane)
-                    if ((l0[lane] | l1[lane] | l2[lane]) >= 0) mask |= 1u << lane;
-                if (qx + 1 >= width) mask &= ~0b1010u; // right column outside the image
-                if (qy + 1 >= height) mask &= ~0b1100u; // bottom row outside the image
-                w0 += 2 * e0.a, w1 += 2 * e1.a, w2 += 2 * e2.a;
-                if (!mask) continue;
-                const int n = __builtin_popcount(mask);
-                stats.quads += 1, stats.covered += n, stats.helpers += 4 - n;
-                for (int lane = 0; lane < 4; ++lane) {
-                    if (!(mask & (1u << lane))) continue;
-                    const int x = qx + (lane & 1), y = qy + (lane >> 1);
-                    const size_t p = size_t(y) * size_t(width) + size_t(x);
-                    if (s.depth < buffers.depth[p]) {
-                        buffers.depth[p] = s.depth;
-                        buffers.triangle[p] = id;
-                        stats.depthPassed += 1;
-                        if (sink) sink->fragment(x, y, id);
-                    }
+        // The covered span of row j inside [x0, x1], empty when l > r. Each bound is first
+        // guessed in floating point, then corrected by the exact integer test (a division per
+        // edge per row costs more than the row's depth tests).
+        double inv[3];
+        for (int k = 0; k < 3; ++k) inv[k] = s.edge[size_t(k)].a ? 1.0 / double(s.edge[size_t(k)].a) : 0.0;
+        auto span = [&](int j, int64_t& l, int64_t& r) {
+            l = x0, r = x1;
+            if (j < y0 || j > y1) { l = 1, r = 0; return; } // outside the box: nothing covered
+            for (int k = 0; k < 3; ++k) {
+                const EdgeEquation& e = s.edge[size_t(k)];
+                const int64_t rest = e.b * j + e.c; // covered where a i + rest >= 0
+                if (e.a == 0) {
+                    if (rest < 0) l = 1, r = 0; // parallel to the row: all or none
+                    continue;
                 }
+                int64_t i = int64_t(-double(rest) * inv[k]); // near the crossing (truncated)
+                if (e.a > 0) { // i >= the crossing: the smallest i with a i + rest >= 0
+                    while (e.a * i + rest < 0) ++i;
+                    while (e.a * (i - 1) + rest >= 0) --i;
+                    l = std::max(l, i);
+                } else { // i <= the crossing: the largest such i
+                    while (e.a * i + rest < 0) --i;
+                    while (e.a * (i + 1) + rest >= 0) ++i;
+                    r = std::min(r, i);
+                }
+            }
+        };
+        const float z = s.depth;
+        for (int qy = qy0; qy <= y1; qy += 2) {
+            int64_t l[2], r[2];
+            span(qy, l[0], r[0]);
+            span(qy + 1, l[1], r[1]);
+            // Quads touched by each row, as quad numbers (x - qx0) / 2; then their union.
+            int64_t quads = 0, n = 0;
+            int64_t ql[2], qr[2];
+            for (int k = 0; k < 2; ++k) {
+                if (l[k] > r[k]) { ql[k] = 1, qr[k] = 0; continue; }
+                ql[k] = (l[k] - qx0) >> 1, qr[k] = (r[k] - qx0) >> 1;
+                quads += qr[k] - ql[k] + 1;
+                n += r[k] - l[k] + 1;
+            }
+            quads -= std::max<int64_t>(0, std::min(qr[0], qr[1]) - std::max(ql[0], ql[1]) + 1);
+            if (!n) continue;
+            stats.quads += quads, stats.covered += n, stats.helpers += 4 * quads - n;
+            // The depth test, lane by lane along each row's span (without a sink, written as
+            // selects so that the compiler can do several lanes at once).
+            for (int k = 0; k < 2; ++k) {
+                float* d = depth + size_t(qy + k) * size_t(width);
+                int32_t* t = ids + size_t(qy + k) * size_t(width);
+                int64_t passed = 0;
+                if (!sink) {
+                    for (int64_t x = l[k]; x <= r[k]; ++x) {
+                        const bool nearer = z < d[x];
+                        passed += nearer;
+                        d[x] = nearer ? z : d[x];
+                        t[x] = nearer ? id : t[x];
+                    }
+                } else {
+                    for (int64_t x = l[k]; x <= r[k]; ++x)
+                        if (z < d[x]) {
+                            d[x] = z, t[x] = id, ++passed;
+                            sink->fragment(int(x), qy + k, id);
+                        }
+                }
+                stats.depthPassed += passed;
             }
         }
     }

@@ -41,7 +41,8 @@ TEST(Extremes, Task1_SharedEdgesOwnedOnce) {
 // Guards against: a sliver far from the origin, or a corner at +-1e5 pixels, overflowing the
 // edge equations (64 bits hold (2^25)^2 * 4 with room to spare).
 TEST(Extremes, Task1_FarCorners) {
-    const ScreenTriangle t{{toFixedPoint(-1e5, -1e5), toFixedPoint(1e5, -1e5), toFixedPoint(-1e5, 1e5)},
+    // The long edge is x + y = 10^4: pixel (0, 0) is far inside, (6e4, 6e4) beyond it.
+    const ScreenTriangle t{{toFixedPoint(-9e4, -9e4), toFixedPoint(1e5, -9e4), toFixedPoint(-9e4, 1e5)},
                            0.5f, glm::vec3(1)};
     const TriangleSetup s = setupTriangle(t);
     EXPECT_TRUE(s.covers(0, 0)) << "the screen's corner is deep inside this triangle";

@@ -51,7 +51,10 @@ TEST(Unit, Task1_EdgeEquationsOfARightTriangle) {
 // centres exactly on it (i + j = 3) are outside.
 TEST(Unit, Task1_PixelBoxAndCoverage) {
     const TriangleSetup s = setupTriangle(pixels(0, 0, 4, 0, 0, 4));
-    EXPECT_EQ(s.x0, 0), EXPECT_EQ(s.y0, 0), EXPECT_EQ(s.x1, 3), EXPECT_EQ(s.y1, 3);
+    EXPECT_EQ(s.x0, 0);
+    EXPECT_EQ(s.y0, 0);
+    EXPECT_EQ(s.x1, 3);
+    EXPECT_EQ(s.y1, 3);
     const auto c = coveredSet(s);
     EXPECT_EQ(c.size(), 6u) << "pixels with i + j < 3; a centre on the long edge (a right "
                                "edge) is outside by the top-left rule (§15.6)";
@@ -121,7 +124,8 @@ TEST(Unit, Task2_BinsByPixelBox) {
         << "tile 0 holds triangle 1, whose box ends on the tile's last column (15): a box "
            "touching a tile's edge is in that tile (§38.8.2)";
     EXPECT_EQ(b.tiles[1], (std::vector<int32_t>{0, 1, 2}))
-        << "tile 1 holds triangles 0 and 1 (its first column, 16, is in 1's box) and the backdrop";
+        << "tile 1 holds triangles 0 and 1 (its first column, 16, is in 1's box) and the "
+           "backdrop: a box touching a tile's edge is in that tile (§38.8.2)";
     for (int k : {5, 6, 9, 10})
         EXPECT_EQ(b.tiles[size_t(k)], (std::vector<int32_t>{2, 3}))
             << "tile " << k << ": the box [31, 32]^2 touches the four tiles around (32, 32), "
