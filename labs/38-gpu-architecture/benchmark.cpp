@@ -20,7 +20,8 @@ constexpr int kSize = 1024; // screen, pixels
 void BM_Binned(benchmark::State& state) {
     const double area = double(state.range(0));
     const int threads = int(state.range(1)), tile = int(state.range(2));
-    const Scene scene = randomScene(kSize, kSize, std::max(1, int(double(1 << 20) / area)), area, 15);
+    const Scene scene =
+        randomScene(kSize, kSize, std::max(1, int(double(1 << 20) / area)), area, 15);
     const cg::ThreadLimit limit(threads);
     FrameBuffers fb(kSize, kSize);
     QuadStats stats;
@@ -36,11 +37,11 @@ void BM_Binned(benchmark::State& state) {
         });
         benchmark::DoNotOptimize(fb.depth.data());
         stats = QuadStats{};
-        for (const QuadStats& q : perTile) stats += q;
+        for (const QuadStats& q : perTile)
+            stats += q;
     }
-    state.counters["Mpixels/s"] =
-        benchmark::Counter(double(scene.triangles.size()) * area * 1e-6,
-                           benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["Mpixels/s"] = benchmark::Counter(double(scene.triangles.size()) * area * 1e-6,
+                                                     benchmark::Counter::kIsIterationInvariantRate);
     state.counters["helper_fraction"] = double(stats.helpers) / double(4 * stats.quads);
     state.SetLabel(std::to_string(threads) + " thread" + (threads == 1 ? "" : "s") + ", tile " +
                    std::to_string(tile));
@@ -48,13 +49,21 @@ void BM_Binned(benchmark::State& state) {
 // Per-thread CPU time is what lab 15's rate is per (its benchmark's default); the thread
 // scaling is read from the real time, which only an idle machine makes meaningful.
 BENCHMARK(BM_Binned)
-    ->Args({10, 1, 32})->Args({1000, 1, 32})->Args({1000, 1, 64})->Args({1000, 1, 128})
+    ->Args({10, 1, 32})
+    ->Args({1000, 1, 32})
+    ->Args({1000, 1, 64})
+    ->Args({1000, 1, 128})
     ->Args({100000, 1, 32})
-    ->Args({10, 2, 32})->Args({1000, 2, 32})->Args({100000, 2, 32})
+    ->Args({10, 2, 32})
+    ->Args({1000, 2, 32})
+    ->Args({100000, 2, 32})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Binned)
-    ->Args({1000, 1, 32})->Args({1000, 2, 32})
-    ->Name("BM_BinnedRealTime")->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({1000, 1, 32})
+    ->Args({1000, 2, 32})
+    ->Name("BM_BinnedRealTime")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Set-up and binning alone: the front end's share of the frame.
 void BM_SetupAndBin(benchmark::State& state) {

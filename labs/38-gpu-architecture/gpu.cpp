@@ -40,7 +40,8 @@ Bins binTriangles(const std::vector<TriangleSetup>& triangles, int width, int he
 // the image is never covered. The edge equations step by a along a row and b down a column.
 void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>& triangles,
                    FrameBuffers& buffers, QuadStats& stats, FragmentSink* sink) {
-    CG_TODO("Task 38.3: the tile's triangles in 2x2 quads on even pixels: coverage, helpers, depth test");
+    CG_TODO("Task 38.3: the tile's triangles in 2x2 quads on even pixels: coverage, helpers, depth "
+            "test");
 }
 
 // Task 38.4 (§38.7.1): spread each coordinate's bits apart, one empty bit between each pair

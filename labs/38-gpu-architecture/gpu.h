@@ -74,8 +74,7 @@ struct Bins {
 // inside the width x height screen. A triangle wholly off screen or of zero area goes nowhere.
 // A tileSize that is not even and at least 2 is refused with cg::InputError (a quad would
 // straddle two tiles, or the tiles would never end).
-Bins binTriangles(const std::vector<TriangleSetup>& triangles, int width, int height,
-                  int tileSize);
+Bins binTriangles(const std::vector<TriangleSetup>& triangles, int width, int height, int tileSize);
 
 // ---- Rasterizing a tile in 2x2 quads (§38.4, §38.8.2) ------------------------------------
 

@@ -24,8 +24,8 @@ namespace {
 
 // Calls each task once on a trivial input, so a run lists every unwritten task.
 cg::TaskSurvey surveyTasks() {
-    const ScreenTriangle t{{FixedPoint{0, 0}, FixedPoint{1024, 0}, FixedPoint{0, 1024}}, 0.5f,
-                           glm::vec3(1.0f)};
+    const ScreenTriangle t{
+        {FixedPoint{0, 0}, FixedPoint{1024, 0}, FixedPoint{0, 1024}}, 0.5f, glm::vec3(1.0f)};
     const std::vector<TriangleSetup> none;
     // clang-format off
     return cg::TaskSurvey("38-gpu-architecture", {
@@ -95,8 +95,7 @@ int main(int argc, char** argv) {
             std::printf("forward shading ran the lights %lld times, deferred %lld (%zu lights); "
                         "the pictures %s\n",
                         (long long)forward.shaded, (long long)deferred.shaded, scene.lights.size(),
-                        forward.image.data == deferred.image.data ? "are identical"
-                                                                  : "differ");
+                        forward.image.data == deferred.image.data ? "are identical" : "differ");
         });
         tasks.attempt("the texture cache", [&] {
             const auto walk = texelWalk(256, 256, 30.0, 16);

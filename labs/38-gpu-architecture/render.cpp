@@ -27,7 +27,8 @@ glm::vec3 shadeSample(const glm::vec3& albedo, int x, int y, float depth,
 std::vector<TriangleSetup> setupAll(const std::vector<ScreenTriangle>& triangles) {
     std::vector<TriangleSetup> setups;
     setups.reserve(triangles.size());
-    for (const ScreenTriangle& t : triangles) setups.push_back(setupTriangle(t));
+    for (const ScreenTriangle& t : triangles)
+        setups.push_back(setupTriangle(t));
     return setups;
 }
 
@@ -42,8 +43,10 @@ BinnedFrame rasterizeBinned(const std::vector<TriangleSetup>& setups, int width,
     cg::parallelFor(0, tiles, [&](long t) {
         rasterizeTile(f.bins, int(t), setups, f.buffers, perTile[size_t(t)]);
     });
-    for (const QuadStats& s : perTile) f.stats += s;
-    for (const auto& list : f.bins.tiles) f.binEntries += int64_t(list.size());
+    for (const QuadStats& s : perTile)
+        f.stats += s;
+    for (const auto& list : f.bins.tiles)
+        f.binEntries += int64_t(list.size());
     return f;
 }
 
@@ -106,12 +109,18 @@ glm::vec3 idColour(int32_t id) {
     const double f = h - std::floor(h);
     const float v = 0.85f, lo = 0.2f, up = float(lo + (v - lo) * f), down = float(v - (v - lo) * f);
     switch (int(h)) {
-    case 0: return {v, up, lo};
-    case 1: return {down, v, lo};
-    case 2: return {lo, v, up};
-    case 3: return {lo, down, v};
-    case 4: return {up, lo, v};
-    default: return {v, lo, down};
+    case 0:
+        return {v, up, lo};
+    case 1:
+        return {down, v, lo};
+    case 2:
+        return {lo, v, up};
+    case 3:
+        return {lo, down, v};
+    case 4:
+        return {up, lo, v};
+    default:
+        return {v, lo, down};
     }
 }
 
@@ -135,11 +144,12 @@ cg::Image binPicture(const BinnedFrame& frame) {
     const Bins& bins = frame.bins;
     cg::Image image(bins.width, bins.height, 3);
     size_t most = 1;
-    for (const auto& list : bins.tiles) most = std::max(most, list.size());
+    for (const auto& list : bins.tiles)
+        most = std::max(most, list.size());
     for (int y = 0; y < bins.height; ++y)
         for (int x = 0; x < bins.width; ++x) {
-            const size_t t = size_t(y / bins.tileSize) * size_t(bins.tilesX) +
-                             size_t(x / bins.tileSize);
+            const size_t t =
+                size_t(y / bins.tileSize) * size_t(bins.tilesX) + size_t(x / bins.tileSize);
             const float level = float(bins.tiles[t].size()) / float(most);
             image.setRgb(x, y, glm::vec3(level));
         }

@@ -13,7 +13,7 @@ namespace gpu {
 struct BinnedFrame {
     FrameBuffers buffers{0, 0};
     Bins bins;
-    QuadStats stats;      // summed over the tiles
+    QuadStats stats;        // summed over the tiles
     int64_t binEntries = 0; // triangle indices stored in all the bins
 };
 

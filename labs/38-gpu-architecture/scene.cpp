@@ -14,7 +14,8 @@ namespace {
 std::vector<std::string> words(const std::string& line) {
     std::istringstream in(line.substr(0, line.find('#')));
     std::vector<std::string> w;
-    for (std::string s; in >> s;) w.push_back(s);
+    for (std::string s; in >> s;)
+        w.push_back(s);
     return w;
 }
 
@@ -37,8 +38,9 @@ Scene parseScene(const std::string& text, const std::string& name) {
         auto expect = [&](size_t count, const std::string& form) {
             if (w.size() != count + 1)
                 throw cg::InputError(name, lineNumber,
-                                     "expected " + form + ", found " + std::to_string(w.size() - 1) +
-                                         " number" + (w.size() == 2 ? "" : "s"));
+                                     "expected " + form + ", found " +
+                                         std::to_string(w.size() - 1) + " number" +
+                                         (w.size() == 2 ? "" : "s"));
         };
         auto num = [&](size_t i, const std::string& what) {
             return cg::finiteNumber(w[i], name, lineNumber, "", what);
@@ -51,7 +53,8 @@ Scene parseScene(const std::string& text, const std::string& name) {
                 if (v != std::floor(v) || v < 1 || v > kMaxScreen)
                     throw cg::InputError(name, lineNumber,
                                          "the screen's width and height must be whole numbers "
-                                         "from 1 to " + std::to_string(kMaxScreen));
+                                         "from 1 to " +
+                                             std::to_string(kMaxScreen));
             scene.width = int(width), scene.height = int(height);
             sized = true;
         } else if (key == "triangle") {

@@ -21,7 +21,7 @@ struct Scene {
     std::vector<Light> lights;
 };
 
-constexpr int kMaxScreen = 4096;      // pixels, either side
+constexpr int kMaxScreen = 4096;       // pixels, either side
 constexpr double kMaxCoordinate = 1e5; // pixels: |x|, |y| of a corner (keeps w in 64 bits)
 
 // Reads a scene file; throws cg::InputError naming the file and line.

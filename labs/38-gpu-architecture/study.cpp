@@ -20,8 +20,7 @@ namespace {
 // Pixels of a width x height screen in the order the binned rasterizer visits them: tiles in
 // rows, quads in rows inside a tile, the four lanes of a quad (top-left, top-right,
 // bottom-left, bottom-right). Pixels outside the screen are left out.
-template <typename F>
-void inShadingOrder(int width, int height, int tileSize, F visit) {
+template <typename F> void inShadingOrder(int width, int height, int tileSize, F visit) {
     for (int ty = 0; ty < height; ty += tileSize)
         for (int tx = 0; tx < width; tx += tileSize)
             for (int qy = ty; qy < std::min(ty + tileSize, height); qy += 2)
@@ -83,9 +82,8 @@ Scene randomScene(int width, int height, int count, double area, uint64_t seed) 
 
 std::vector<bool> checkerBranch(int width, int height, int cell, int tileSize) {
     std::vector<bool> takes;
-    inShadingOrder(width, height, tileSize, [&](int x, int y) {
-        takes.push_back(((x / cell) + (y / cell)) % 2 == 0);
-    });
+    inShadingOrder(width, height, tileSize,
+                   [&](int x, int y) { takes.push_back(((x / cell) + (y / cell)) % 2 == 0); });
     return takes;
 }
 
@@ -97,17 +95,17 @@ void runStudies(const std::string& outDir, bool quiet) {
         const Scene scene = randomScene(512, 384, 3000, 300.0, 38);
         const std::vector<TriangleSetup> setups = setupAll(scene.triangles);
         const cg::ThreadLimit one(1);
-        cg::CsvTable csv({"tile_pixels", "seconds", "memory_bytes", "bin_entries", "quads",
-                          "helper_fraction"});
+        cg::CsvTable csv(
+            {"tile_pixels", "seconds", "memory_bytes", "bin_entries", "quads", "helper_fraction"});
         std::vector<double> sizes, ms, kib;
         for (int tile : {4, 8, 16, 32, 64, 128, 256, 512}) {
             BinnedFrame f;
-            const double s = cg::medianSeconds(5, [&] {
-                f = rasterizeBinned(setups, scene.width, scene.height, tile);
-            });
+            const double s = cg::medianSeconds(
+                5, [&] { f = rasterizeBinned(setups, scene.width, scene.height, tile); });
             const int64_t bytes = binnedMemoryBytes(f, 1);
             csv.addRow({cg::CsvTable::number(tile), cg::CsvTable::number(s),
-                        cg::CsvTable::number(double(bytes)), cg::CsvTable::number(double(f.binEntries)),
+                        cg::CsvTable::number(double(bytes)),
+                        cg::CsvTable::number(double(f.binEntries)),
                         cg::CsvTable::number(double(f.stats.quads)),
                         cg::CsvTable::number(double(f.stats.helpers) / double(4 * f.stats.quads))});
             sizes.push_back(tile), ms.push_back(1e3 * s), kib.push_back(double(bytes) / 1024.0);
@@ -153,7 +151,8 @@ void runStudies(const std::string& outDir, bool quiet) {
         cg::CsvTable csv({"cell_pixels", "simd_width", "active_fraction"});
         for (int cell : {1, 2, 4, 8, 16, 32})
             for (int width : {4, 8, 16, 32}) {
-                const DivergenceStats d = runBranch(checkerBranch(256, 256, cell, 16), width, 20, 20);
+                const DivergenceStats d =
+                    runBranch(checkerBranch(256, 256, cell, 16), width, 20, 20);
                 csv.addRow({cg::CsvTable::number(cell), cg::CsvTable::number(width),
                             cg::CsvTable::number(d.activeFraction())});
             }

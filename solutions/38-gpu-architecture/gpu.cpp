@@ -27,10 +27,12 @@ TriangleSetup setupTriangle(const ScreenTriangle& triangle) {
     std::array<FixedPoint, 3> v = triangle.v;
     TriangleSetup s{};
     s.depth = triangle.depth;
-    const int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+    const int64_t area =
+        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
     if (area == 0) { // covers nothing: an empty box and edges that reject every pixel
         s.x0 = 0, s.x1 = -1, s.y0 = 0, s.y1 = -1;
-        for (EdgeEquation& e : s.edge) e = {0, 0, -1};
+        for (EdgeEquation& e : s.edge)
+            e = {0, 0, -1};
         return s;
     }
     if (area < 0) std::swap(v[1], v[2]); // w > 0 inside
@@ -42,8 +44,10 @@ TriangleSetup setupTriangle(const ScreenTriangle& triangle) {
         s.edge[size_t(k)] = {-dy * kSubpixelOne, dx * kSubpixelOne,
                              dx * (half - a.y) - dy * (half - a.x) - (topLeft ? 0 : 1)};
     }
-    const int64_t xMin = std::min({v[0].x, v[1].x, v[2].x}), xMax = std::max({v[0].x, v[1].x, v[2].x});
-    const int64_t yMin = std::min({v[0].y, v[1].y, v[2].y}), yMax = std::max({v[0].y, v[1].y, v[2].y});
+    const int64_t xMin = std::min({v[0].x, v[1].x, v[2].x}),
+                  xMax = std::max({v[0].x, v[1].x, v[2].x});
+    const int64_t yMin = std::min({v[0].y, v[1].y, v[2].y}),
+                  yMax = std::max({v[0].y, v[1].y, v[2].y});
     // The first centre at or right of xMin: 256 i + 128 >= xMin; the last at or left of xMax.
     s.x0 = int((xMin - half + kSubpixelOne - 1) >> kSubpixelBits);
     s.x1 = int((xMax - half) >> kSubpixelBits);
@@ -88,7 +92,8 @@ void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>&
     // to (r - qx0) / 2, and a quad counts once when both rows of it touch it.
     const int size = bins.tileSize;
     const int tx0 = (tile % bins.tilesX) * size, ty0 = (tile / bins.tilesX) * size;
-    const int tx1 = std::min(tx0 + size, bins.width) - 1, ty1 = std::min(ty0 + size, bins.height) - 1;
+    const int tx1 = std::min(tx0 + size, bins.width) - 1,
+              ty1 = std::min(ty0 + size, bins.height) - 1;
     const int width = buffers.width;
     float* depth = buffers.depth.data();
     int32_t* ids = buffers.triangle.data();
@@ -102,10 +107,14 @@ void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>&
         // guessed in floating point, then corrected by the exact integer test (a division per
         // edge per row costs more than the row's depth tests).
         double inv[3];
-        for (int k = 0; k < 3; ++k) inv[k] = s.edge[size_t(k)].a ? 1.0 / double(s.edge[size_t(k)].a) : 0.0;
+        for (int k = 0; k < 3; ++k)
+            inv[k] = s.edge[size_t(k)].a ? 1.0 / double(s.edge[size_t(k)].a) : 0.0;
         auto span = [&](int j, int64_t& l, int64_t& r) {
             l = x0, r = x1;
-            if (j < y0 || j > y1) { l = 1, r = 0; return; } // outside the box: nothing covered
+            if (j < y0 || j > y1) {
+                l = 1, r = 0;
+                return;
+            } // outside the box: nothing covered
             for (int k = 0; k < 3; ++k) {
                 const EdgeEquation& e = s.edge[size_t(k)];
                 const int64_t rest = e.b * j + e.c; // covered where a i + rest >= 0
@@ -115,12 +124,16 @@ void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>&
                 }
                 int64_t i = int64_t(-double(rest) * inv[k]); // near the crossing (truncated)
                 if (e.a > 0) { // i >= the crossing: the smallest i with a i + rest >= 0
-                    while (e.a * i + rest < 0) ++i;
-                    while (e.a * (i - 1) + rest >= 0) --i;
+                    while (e.a * i + rest < 0)
+                        ++i;
+                    while (e.a * (i - 1) + rest >= 0)
+                        --i;
                     l = std::max(l, i);
                 } else { // i <= the crossing: the largest such i
-                    while (e.a * i + rest < 0) --i;
-                    while (e.a * (i + 1) + rest >= 0) ++i;
+                    while (e.a * i + rest < 0)
+                        --i;
+                    while (e.a * (i + 1) + rest >= 0)
+                        ++i;
                     r = std::min(r, i);
                 }
             }
@@ -134,7 +147,10 @@ void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>&
             int64_t quads = 0, n = 0;
             int64_t ql[2], qr[2];
             for (int k = 0; k < 2; ++k) {
-                if (l[k] > r[k]) { ql[k] = 1, qr[k] = 0; continue; }
+                if (l[k] > r[k]) {
+                    ql[k] = 1, qr[k] = 0;
+                    continue;
+                }
                 ql[k] = (l[k] - qx0) >> 1, qr[k] = (r[k] - qx0) >> 1;
                 quads += qr[k] - ql[k] + 1;
                 n += r[k] - l[k] + 1;
@@ -186,14 +202,16 @@ uint32_t mortonCode(uint32_t x, uint32_t y) {
 uint32_t texelIndex(Layout layout, int x, int y, int width, int height) {
     (void)height;
     switch (layout) {
-    case Layout::Linear: return uint32_t(y) * uint32_t(width) + uint32_t(x);
+    case Layout::Linear:
+        return uint32_t(y) * uint32_t(width) + uint32_t(x);
     case Layout::Tiled: {
         const uint32_t blocksX = uint32_t(width / kBlockTexels);
         const uint32_t block = uint32_t(y / kBlockTexels) * blocksX + uint32_t(x / kBlockTexels);
         return block * kBlockTexels * kBlockTexels + uint32_t(y % kBlockTexels) * kBlockTexels +
                uint32_t(x % kBlockTexels);
     }
-    case Layout::Morton: return mortonCode(uint32_t(x), uint32_t(y));
+    case Layout::Morton:
+        return mortonCode(uint32_t(x), uint32_t(y));
     }
     return 0;
 }
@@ -224,7 +242,8 @@ DivergenceStats runBranch(const std::vector<bool>& takes, int width, int thenCos
     for (size_t g = 0; g < takes.size(); g += size_t(width)) {
         const size_t end = std::min(takes.size(), g + size_t(width));
         int64_t nThen = 0, nElse = 0;
-        for (size_t i = g; i < end; ++i) (takes[i] ? nThen : nElse) += 1;
+        for (size_t i = g; i < end; ++i)
+            (takes[i] ? nThen : nElse) += 1;
         const int64_t issued = (nThen ? thenCost : 0) + (nElse ? elseCost : 0);
         d.issued += issued;
         d.active += nThen * thenCost + nElse * elseCost;

@@ -31,7 +31,8 @@ TEST(Extremes, Task1_SharedEdgesOwnedOnce) {
     for (int j = 0; j < s.height; ++j)
         for (int i = 0; i < s.width; ++i) {
             int n = 0;
-            for (const TriangleSetup& u : t) n += u.covers(i, j);
+            for (const TriangleSetup& u : t)
+                n += u.covers(i, j);
             twice += n > 1;
         }
     EXPECT_EQ(twice, 0) << "pixel centres covered by two triangles of one mesh: the top-left "
@@ -42,8 +43,10 @@ TEST(Extremes, Task1_SharedEdgesOwnedOnce) {
 // edge equations (64 bits hold (2^25)^2 * 4 with room to spare).
 TEST(Extremes, Task1_FarCorners) {
     // The long edge is x + y = 10^4: pixel (0, 0) is far inside, (6e4, 6e4) beyond it.
-    const ScreenTriangle t{{toFixedPoint(-9e4, -9e4), toFixedPoint(1e5, -9e4), toFixedPoint(-9e4, 1e5)},
-                           0.5f, glm::vec3(1)};
+    const ScreenTriangle t{
+        {toFixedPoint(-9e4, -9e4), toFixedPoint(1e5, -9e4), toFixedPoint(-9e4, 1e5)},
+        0.5f,
+        glm::vec3(1)};
     const TriangleSetup s = setupTriangle(t);
     EXPECT_TRUE(s.covers(0, 0)) << "the screen's corner is deep inside this triangle";
     EXPECT_FALSE(s.covers(60000, 60000)) << "beyond the long edge";
@@ -59,7 +62,8 @@ TEST(Extremes, Task2_TriangleSpanningEveryTile) {
     ASSERT_EQ(b.tiles.size(), size_t(13 * 9));
     for (size_t k = 0; k < b.tiles.size(); ++k)
         ASSERT_FALSE(b.tiles[k].empty() || b.tiles[k][0] != 0)
-            << "tile " << k << " lacks the backdrop, which covers the whole screen: bin by the "
+            << "tile " << k
+            << " lacks the backdrop, which covers the whole screen: bin by the "
                "pixel box clamped to the screen, every tile from first to last (§38.8.2)";
     expectLab15("spanning", {2, 8, 64});
 }
@@ -90,7 +94,9 @@ TEST(Extremes, Task3_OnePixelScreen) {
 
 // Guards against: tiles of a screen that is a multiple of no tile size cut wrong (a last
 // column or row of tiles lost, or read past the screen's edge).
-TEST(Extremes, Task3_OddSizeScreen) { expectLab15("odd-size", {2, 4, 6, 16, 32, 64}); }
+TEST(Extremes, Task3_OddSizeScreen) {
+    expectLab15("odd-size", {2, 4, 6, 16, 32, 64});
+}
 
 // Guards against: a triangle that covers no pixel centre still writing one (rounding its box
 // outwards instead of to centres), and tiny triangles in quads of mostly helpers.
@@ -118,11 +124,13 @@ TEST(Extremes, Task4_LargestCoordinates) {
 // direct-mapped one that keeps two lines in a set of one.
 TEST(Extremes, Task5_FullyAssociativeAndDirectMapped) {
     Cache full(CacheConfig{64, 4, 4}); // one set of four
-    for (uint64_t a : {0, 4096, 8192, 12288, 0, 4096, 8192, 12288}) full.access(a);
+    for (uint64_t a : {0, 4096, 8192, 12288, 0, 4096, 8192, 12288})
+        full.access(a);
     EXPECT_EQ(full.hits(), 4) << "four lines fit a fully associative cache of four, wherever "
                                  "they are";
     Cache direct(CacheConfig{64, 4, 1}); // four sets of one
-    for (uint64_t a : {0, 256, 0, 256}) direct.access(a);
+    for (uint64_t a : {0, 256, 0, 256})
+        direct.access(a);
     EXPECT_EQ(direct.hits(), 0) << "lines 0 and 4 share set 0 of a direct-mapped cache of four: "
                                    "each evicts the other";
 }
@@ -157,7 +165,8 @@ TEST(Extremes, Task7_EmptyGBuffer) {
     const auto image = shadeDeferred(g, {{{1, 1, 1}, {1, 1, 1}}}, glm::vec3(0.5f), shaded);
     EXPECT_EQ(shaded, 0);
     ASSERT_EQ(image.size(), 6u);
-    for (const glm::vec3& c : image) EXPECT_EQ(c, glm::vec3(0.5f)) << "background everywhere";
+    for (const glm::vec3& c : image)
+        EXPECT_EQ(c, glm::vec3(0.5f)) << "background everywhere";
 }
 
 // ---------------------------------------------------------------- bad input
@@ -166,6 +175,6 @@ TEST(Extremes, Task7_EmptyGBuffer) {
 // negative): binTriangles refuses it with cg::InputError naming the size.
 TEST(BadInput, Task2_RefusesABadTileSize) {
     for (int tile : {0, -4, 1, 7})
-        cg::testing::expectRefused([&] { binTriangles({box(0, 0, 3, 3)}, 16, 16, tile); },
-                                   "tile", "tile size " + std::to_string(tile));
+        cg::testing::expectRefused([&] { binTriangles({box(0, 0, 3, 3)}, 16, 16, tile); }, "tile",
+                                   "tile size " + std::to_string(tile));
 }

@@ -52,7 +52,8 @@ TEST(Images, Task7_DeferredMatchesForward) {
         << "deferred shading must give exactly forward shading's picture: shade each pixel "
            "from its own G-buffer entry (§38.8.1)";
     int64_t covered = 0;
-    for (int32_t id : readIds(testsPath("lab15/scene.ids")).id) covered += id >= 0;
+    for (int32_t id : readIds(testsPath("lab15/scene.ids")).id)
+        covered += id >= 0;
     EXPECT_EQ(d.shaded, covered) << "deferred shading runs the lights once per covered pixel";
     EXPECT_GT(f.shaded, d.shaded) << "forward shading also shades the fragments later hidden";
 }

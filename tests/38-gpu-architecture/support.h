@@ -38,7 +38,9 @@ inline Ids readIds(const std::string& path) {
 inline std::string testsPath(const std::string& relative) {
     return cg::kitPath("tests/38-gpu-architecture/" + relative);
 }
-inline std::string dataScene() { return cg::kitPath("labs/38-gpu-architecture/data/scene.txt"); }
+inline std::string dataScene() {
+    return cg::kitPath("labs/38-gpu-architecture/data/scene.txt");
+}
 
 // The binned rasterizer's ids for a scene at one tile size.
 inline std::vector<int32_t> binnedIds(const Scene& scene, int tile, QuadStats* stats = nullptr) {
@@ -52,8 +54,8 @@ inline std::vector<int32_t> binnedIds(const Scene& scene, int tile, QuadStats* s
 inline ::testing::AssertionResult sameIds(const Ids& lab15, const std::vector<int32_t>& mine,
                                           const std::string& what) {
     if (mine.size() != lab15.id.size())
-        return ::testing::AssertionFailure() << what << ": " << mine.size() << " pixels, lab 15 has "
-                                             << lab15.id.size();
+        return ::testing::AssertionFailure()
+               << what << ": " << mine.size() << " pixels, lab 15 has " << lab15.id.size();
     long differ = 0, missing = 0, extra = 0;
     size_t first = mine.size();
     for (size_t p = 0; p < mine.size(); ++p) {
@@ -67,8 +69,8 @@ inline ::testing::AssertionResult sameIds(const Ids& lab15, const std::vector<in
     const int x = int(first % size_t(lab15.width)), y = int(first / size_t(lab15.width));
     auto f = ::testing::AssertionFailure();
     f << what << ": " << differ << " of " << mine.size()
-      << " pixels show another triangle than lab 15's rasterizer; the first at pixel (" << x
-      << ", " << y << "): yours " << mine[first] << ", lab 15's " << lab15.id[first] << ". ";
+      << " pixels show another triangle than lab 15's rasterizer; the first at pixel (" << x << ", "
+      << y << "): yours " << mine[first] << ", lab 15's " << lab15.id[first] << ". ";
     if (missing == differ)
         f << "Every difference is a pixel you left empty: a triangle dropped from a tile it "
              "touches (38.2, §38.8.2), or quads that stop short of the box (38.3).";
@@ -94,20 +96,20 @@ inline TriangleSetup handSetup(std::array<EdgeEquation, 3> e, int x0, int y0, in
 }
 // Covers i >= 1, j >= 1, i + j <= 6: 15 pixels in the box [1, 5] x [1, 5].
 inline TriangleSetup staircase(float depth = 0.5f) {
-    return handSetup({EdgeEquation{1, 0, -1}, EdgeEquation{0, 1, -1}, EdgeEquation{-1, -1, 6}},
-                     1, 1, 5, 5, depth);
+    return handSetup({EdgeEquation{1, 0, -1}, EdgeEquation{0, 1, -1}, EdgeEquation{-1, -1, 6}}, 1,
+                     1, 5, 5, depth);
 }
 // A box with every pixel of it covered (edges that accept every pixel, so the box must be
 // whole quads: x0, y0 even, x1, y1 odd, or lanes beside it would be covered too).
 inline TriangleSetup fullBox(int x0, int y0, int x1, int y1, float depth) {
     EXPECT_TRUE(x0 % 2 == 0 && y0 % 2 == 0 && x1 % 2 == 1 && y1 % 2 == 1) << "test set-up";
-    return handSetup({EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}}, x0,
-                     y0, x1, y1, depth);
+    return handSetup({EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}}, x0, y0,
+                     x1, y1, depth);
 }
 // Only the box, for binning.
 inline TriangleSetup box(int x0, int y0, int x1, int y1) {
-    return handSetup({EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}}, x0,
-                     y0, x1, y1, 0.5f);
+    return handSetup({EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}, EdgeEquation{0, 0, 0}}, x0, y0,
+                     x1, y1, 0.5f);
 }
 
 // One tile covering the whole screen.

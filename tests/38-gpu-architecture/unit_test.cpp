@@ -10,8 +10,8 @@ using namespace gputest;
 namespace {
 ScreenTriangle pixels(double x0, double y0, double x1, double y1, double x2, double y2,
                       float depth = 0.5f) {
-    return {{toFixedPoint(x0, y0), toFixedPoint(x1, y1), toFixedPoint(x2, y2)}, depth,
-            glm::vec3(1.0f)};
+    return {
+        {toFixedPoint(x0, y0), toFixedPoint(x1, y1), toFixedPoint(x2, y2)}, depth, glm::vec3(1.0f)};
 }
 std::set<std::pair<int, int>> coveredSet(const TriangleSetup& s) {
     std::set<std::pair<int, int>> out;
@@ -41,7 +41,8 @@ TEST(Unit, Task1_EdgeEquationsOfARightTriangle) {
         EXPECT_EQ(s.edge[size_t(k)].a, e[k][0]) << "edge " << k << "'s a: -dy * 256 (§15.6)";
         EXPECT_EQ(s.edge[size_t(k)].b, e[k][1]) << "edge " << k << "'s b: dx * 256";
         EXPECT_EQ(s.edge[size_t(k)].c, e[k][2])
-            << "edge " << k << "'s c: w at pixel (0, 0)'s centre (128, 128), less 1 when the "
+            << "edge " << k
+            << "'s c: w at pixel (0, 0)'s centre (128, 128), less 1 when the "
                "edge is neither top nor left (the top-left rule, §15.6)";
     }
 }
@@ -128,7 +129,8 @@ TEST(Unit, Task2_BinsByPixelBox) {
            "backdrop: a box touching a tile's edge is in that tile (§38.8.2)";
     for (int k : {5, 6, 9, 10})
         EXPECT_EQ(b.tiles[size_t(k)], (std::vector<int32_t>{2, 3}))
-            << "tile " << k << ": the box [31, 32]^2 touches the four tiles around (32, 32), "
+            << "tile " << k
+            << ": the box [31, 32]^2 touches the four tiles around (32, 32), "
                "first and last pixel both included";
 }
 
@@ -170,7 +172,8 @@ TEST(Unit, Task3_QuadsAndHelperLanes) {
                                 "they run but write nothing (§38.4, §38.6.1)";
     EXPECT_EQ(s.depthPassed, 15);
     int written = 0;
-    for (int32_t id : fb.triangle) written += id == 0;
+    for (int32_t id : fb.triangle)
+        written += id == 0;
     EXPECT_EQ(written, 15) << "only covered lanes write; helper lanes never do";
 }
 
@@ -213,7 +216,8 @@ TEST(Unit, Task3_FragmentsReachTheSink) {
     QuadStats s;
     rasterizeTile(oneTile(2, 2, 2, {0, 1}), 0, t, fb, s, &log);
     ASSERT_EQ(log.got.size(), 4u) << "triangle 1 is behind triangle 0: only 0's four fragments";
-    for (const auto& g : log.got) EXPECT_EQ(g[2], 0);
+    for (const auto& g : log.got)
+        EXPECT_EQ(g[2], 0);
 }
 
 // ---------------------------------------------------------------- Task 38.4
@@ -280,7 +284,8 @@ TEST(Unit, Task5_TwoWayByHand) {
 // Bytes of one line share it: 64-byte lines, addresses 0..63 are one miss and 63 hits.
 TEST(Unit, Task5_BytesOfALineShareIt) {
     Cache c(CacheConfig{64, 4, 1});
-    for (uint64_t a = 0; a < 64; ++a) c.access(a);
+    for (uint64_t a = 0; a < 64; ++a)
+        c.access(a);
     EXPECT_EQ(c.misses(), 1) << "a line is lineBytes bytes: address / lineBytes picks it";
     EXPECT_EQ(c.hits(), 63);
 }
@@ -290,7 +295,8 @@ TEST(Unit, Task5_BytesOfALineShareIt) {
 TEST(Unit, Task5_SetFromTheLineNumber) {
     Cache c(CacheConfig{64, 4, 1});
     for (int round = 0; round < 2; ++round)
-        for (uint64_t line = 0; line < 4; ++line) c.access(64 * line);
+        for (uint64_t line = 0; line < 4; ++line)
+            c.access(64 * line);
     EXPECT_EQ(c.misses(), 4) << "four lines, four sets: each set is (address / lineBytes) mod "
                                 "sets, not address mod sets (§38.7.2)";
     EXPECT_EQ(c.hits(), 4);
@@ -307,14 +313,17 @@ TEST(Unit, Task5_SetFromTheLineNumber) {
 TEST(Unit, Task5_TiledLayoutMissesLessOnColumns) {
     std::vector<std::array<int, 2>> walk;
     for (int x = 0; x < 4; ++x)
-        for (int y = 0; y < 64; ++y) walk.push_back({x, y});
+        for (int y = 0; y < 64; ++y)
+            walk.push_back({x, y});
     const CacheConfig c{64, 16, 16};
     const int64_t expected[3] = {256, 16, 16};
     for (Layout l : {Layout::Linear, Layout::Tiled, Layout::Morton}) {
         Cache cache(c);
-        for (const auto& t : walk) cache.access(4 * uint64_t(texelIndex(l, t[0], t[1], 64, 64)));
+        for (const auto& t : walk)
+            cache.access(4 * uint64_t(texelIndex(l, t[0], t[1], 64, 64)));
         EXPECT_EQ(cache.misses(), expected[int(l)])
-            << "layout " << int(l) << " (0 linear, 1 tiled, 2 Morton): misses of four column "
+            << "layout " << int(l)
+            << " (0 linear, 1 tiled, 2 Morton): misses of four column "
                "walks (§38.7.1-38.7.2)";
     }
 }
@@ -362,11 +371,10 @@ TEST(Unit, Task7_ShadesEachPixelFromItsOwnSample) {
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 3; ++x) {
             const size_t p = size_t(y * 3 + x);
-            const glm::vec3 want = g.triangle[p] < 0
-                                       ? background
-                                       : shadeSample(g.albedo[p], x, y, g.depth[p], lights);
-            EXPECT_EQ(image[p], want)
-                << "pixel (" << x << ", " << y << "): shade from THIS pixel's G-buffer entry "
-                   "(index y * width + x) at its own (x, y) (§38.8.1)";
+            const glm::vec3 want =
+                g.triangle[p] < 0 ? background : shadeSample(g.albedo[p], x, y, g.depth[p], lights);
+            EXPECT_EQ(image[p], want) << "pixel (" << x << ", " << y
+                                      << "): shade from THIS pixel's G-buffer entry "
+                                         "(index y * width + x) at its own (x, y) (§38.8.1)";
         }
 }

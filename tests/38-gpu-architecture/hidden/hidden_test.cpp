@@ -15,9 +15,13 @@ void expectHiddenLab15(const std::string& stem, std::vector<int> tiles) {
 }
 } // namespace
 
-TEST(Hidden, Task3_RandomSceneMatchesLab15) { expectHiddenLab15("random-80x60", {2, 10, 16, 64}); }
+TEST(Hidden, Task3_RandomSceneMatchesLab15) {
+    expectHiddenLab15("random-80x60", {2, 10, 16, 64});
+}
 
-TEST(Hidden, Task3_FanMatchesLab15) { expectHiddenLab15("fan-41x31", {4, 8}); }
+TEST(Hidden, Task3_FanMatchesLab15) {
+    expectHiddenLab15("fan-41x31", {4, 8});
+}
 
 // A 4-way cache of 2 KiB on the turned texture: the tiled and Morton layouts beat linear.
 TEST(Hidden, Task5_TurnedTextureHitRates) {

@@ -29,12 +29,13 @@ int main(int argc, char** argv) {
                 const gpu::ScreenTriangle& t = scene.triangles[i];
                 std::array<lab15::ScreenVertex, 3> v;
                 for (size_t k = 0; k < 3; ++k) // exactly the fixed-point corners lab 38 reads
-                    v[k] = {glm::dvec2(double(t.v[k].x), double(t.v[k].y)) / 256.0,
-                            double(t.depth), 1.0, glm::dvec3(k == 0, k == 1, k == 2)};
+                    v[k] = {glm::dvec2(double(t.v[k].x), double(t.v[k].y)) / 256.0, double(t.depth),
+                            1.0, glm::dvec3(k == 0, k == 1, k == 2)};
                 lab15::rasterizeTriangle(v, int32_t(i), fb);
             }
-            const std::filesystem::path out = std::filesystem::path(argv[1]) /
-                                              (std::filesystem::path(argv[a]).stem().string() + ".ids");
+            const std::filesystem::path out =
+                std::filesystem::path(argv[1]) /
+                (std::filesystem::path(argv[a]).stem().string() + ".ids");
             std::ofstream f(out);
             f << "ids " << scene.width << " " << scene.height << "\n";
             for (int y = 0; y < scene.height; ++y)
