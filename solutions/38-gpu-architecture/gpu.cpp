@@ -158,18 +158,19 @@ void rasterizeTile(const Bins& bins, int tile, const std::vector<TriangleSetup>&
             quads -= std::max<int64_t>(0, std::min(qr[0], qr[1]) - std::max(ql[0], ql[1]) + 1);
             if (!n) continue;
             stats.quads += quads, stats.covered += n, stats.helpers += 4 * quads - n;
-            // The depth test, lane by lane along each row's span (without a sink, written as
-            // selects so that the compiler can do several lanes at once).
+            // The depth test, lane by lane along each row's span (without a sink, written
+            // without branches: with depths in random order, a branch on "nearer" is
+            // mispredicted half the time).
             for (int k = 0; k < 2; ++k) {
                 float* d = depth + size_t(qy + k) * size_t(width);
                 int32_t* t = ids + size_t(qy + k) * size_t(width);
                 int64_t passed = 0;
                 if (!sink) {
                     for (int64_t x = l[k]; x <= r[k]; ++x) {
-                        const bool nearer = z < d[x];
-                        passed += nearer;
-                        d[x] = nearer ? z : d[x];
-                        t[x] = nearer ? id : t[x];
+                        const int32_t nearer = -int32_t(z < d[x]); // all ones when nearer
+                        passed -= nearer;
+                        d[x] = std::min(z, d[x]); // no branch to mispredict
+                        t[x] ^= (t[x] ^ id) & nearer;
                     }
                 } else {
                     for (int64_t x = l[k]; x <= r[k]; ++x)
