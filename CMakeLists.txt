@@ -435,6 +435,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/36-visibility)
         DRIVER_LIBS cg_viewer
         WINDOW_TEST zfight_live.png --width 64 --height 64 --spp 1
         PICTURE scene.png)
+endif()
+
 # Lab 37's tests hold the student's four structures against Embree 3's rtcIntersect1 and
 # rtcOccluded1 on the same triangles and rays (TEST_LIBS: a student file that calls Embree does
 # not link; the rubric's reference_headers refuses embree3/); its benchmark races the solution's
@@ -452,6 +454,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/37-bvh)
         DRIVER_LIBS cg_viewer
         WINDOW_TEST heatmap.png --width 64 --height 64 --triangles 2000
         PICTURE heatmap.png)
+endif()
+
 # Lab 38's binned rasterizer is held to lab 15's rasterizer, pixel for pixel: the triangle
 # each pixel shows, made by lab 15's SOLUTION (target lab15_solution) on lab 38's scenes and
 # committed as tests/38-gpu-architecture/lab15/*.ids, so that lab 38's tests carry no
