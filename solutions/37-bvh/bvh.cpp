@@ -369,10 +369,28 @@ Bvh buildBvh(const Triangles& triangles, const BuildOptions& options) {
 std::optional<Hit> traceBvh(const Bvh& bvh, const Ray& ray, Query query, TraceStats& stats) {
     if (bvh.nodes.empty()) return std::nullopt;
     const PreparedRay r = prepareRay(ray);
-    float tMax = ray.tMax, tEntry;
-    auto enters = [&](const BvhNode& node, float& t) {
-        return boxEntry(r, Box{node.lo, node.hi}, tMax, t);
+    // The slab test of boxEntry with what it needs per ray hoisted out of the loop: which of lo
+    // and hi each axis meets first, and the widening applied once to the nearest far plane.
+    constexpr float kWiden = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
+    const glm::vec3 o = ray.origin, inv = r.invDirection;
+    const bool back[3] = {std::signbit(inv.x), std::signbit(inv.y), std::signbit(inv.z)};
+    float tMax = ray.tMax;
+    auto enters = [&](const BvhNode& node, float& tEntry) {
+        const float* lo = &node.lo.x;
+        const float* hi = &node.hi.x;
+        float t0 = ray.tMin, far = kInfinity;
+        for (int a = 0; a < 3; ++a) {
+            const float tNear = ((back[a] ? hi[a] : lo[a]) - o[a]) * inv[a];
+            const float tFar = ((back[a] ? lo[a] : hi[a]) - o[a]) * inv[a];
+            t0 = tNear > t0 ? tNear : t0; // NaN (0 * infinity): false, t0 stays
+            far = tFar < far ? tFar : far;
+        }
+        far *= kWiden;
+        const float t1 = far < tMax ? far : tMax;
+        tEntry = t0;
+        return t0 <= t1;
     };
+    float tEntry;
     if (!enters(bvh.nodes[0], tEntry)) return std::nullopt;
     struct Pending {
         int node;
@@ -381,18 +399,23 @@ std::optional<Hit> traceBvh(const Bvh& bvh, const Ray& ray, Query query, TraceSt
     Pending stack[kMaxBvhDepth];
     int top = 0;
     int index = 0;
+    long visited = 0, tested = 0;
     std::optional<Hit> best;
     for (;;) {
-        ++stats.nodesVisited;
+        ++visited;
         const BvhNode& node = bvh.nodes[std::size_t(index)];
         if (node.count > 0) {
             for (int k = node.offset; k < node.offset + node.count; ++k) {
                 Hit h;
-                ++stats.trianglesTested;
+                ++tested;
                 if (!intersectTriangle(r, bvh.triangles[std::size_t(k)], tMax, h)) continue;
                 h.triangle = bvh.ids[std::size_t(k)];
                 best = h;
-                if (query == Query::Any) return best;
+                if (query == Query::Any) {
+                    stats.nodesVisited += visited;
+                    stats.trianglesTested += tested;
+                    return best;
+                }
                 tMax = h.t;
             }
         } else {
@@ -416,6 +439,8 @@ std::optional<Hit> traceBvh(const Bvh& bvh, const Ray& ray, Query query, TraceSt
         if (top == 0) break;
         index = stack[--top].node;
     }
+    stats.nodesVisited += visited;
+    stats.trianglesTested += tested;
     return best;
 }
 
