@@ -69,14 +69,14 @@ Bins binTriangles(const std::vector<TriangleSetup>& triangles, int width, int he
     bins.tilesX = (width + tileSize - 1) / tileSize;
     bins.tilesY = (height + tileSize - 1) / tileSize;
     bins.tiles.resize(size_t(bins.tilesX) * size_t(bins.tilesY));
-    for (size_t i = 0; i < triangles.size(); ++i) {
-        const TriangleSetup& s = triangles[i];
+    for (size_t index = 0; index < triangles.size(); ++index) {
+        const TriangleSetup& s = triangles[index];
         const int x0 = std::max(s.x0, 0), x1 = std::min(s.x1, width - 1);
         const int y0 = std::max(s.y0, 0), y1 = std::min(s.y1, height - 1);
         if (x0 > x1 || y0 > y1) continue; // off screen, or no pixel centre at all
         for (int ty = y0 / tileSize; ty <= y1 / tileSize; ++ty)
             for (int tx = x0 / tileSize; tx <= x1 / tileSize; ++tx)
-                bins.tiles[size_t(ty) * size_t(bins.tilesX) + size_t(tx)].push_back(int32_t(i));
+                bins.tiles[size_t(ty) * size_t(bins.tilesX) + size_t(tx)].push_back(int32_t(index));
     }
     return bins;
 }
