@@ -198,6 +198,24 @@ cg_add_lab(13-camera
     STUDENT camera_matrices.cpp
     PICTURE corner.png)
 
+# Lab 14's tests hold the half-float encoding against Imath's half (the type OpenEXR and
+# OpenImageIO store halves in) and its premultiplied over against OpenImageIO's
+# ImageBufAlgo::over: TEST_LIBS, and both headers in its rubric's reference_headers. Its
+# pictures see the scene through the framework's ray queries (cg_mesh).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/14-approximations)
+    find_package(Imath 3 REQUIRED CONFIG)
+    cg_add_lab(14-approximations
+        TITLE   "Standard approximations: 8-bit and half buffers, normalized Blinn-Phong, coverage, one model for omni, spot and directional lights"
+        HEADER  approximations.h
+        STUDENT approximations.cpp
+        GIVEN   scene.cpp
+        LIBS    cg_mesh
+        TEST_LIBS Imath::Imath OpenImageIO::OpenImageIO
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST lights.png --width 64 --height 48
+        PICTURE lights.png)
+endif()
+
 cg_add_lab(15-raycast-raster
     TITLE   "Ray casting and rasterization: one scene, rendered pixels-first and triangles-first"
     HEADER  raycast_raster.h
