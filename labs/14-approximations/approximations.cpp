@@ -64,7 +64,7 @@ Rgba over(const Rgba& front, const Rgba& back) {
 }
 
 // Task 14.5 (§14.11.6-14.11.9): w = 0, a direction and no falloff; otherwise the point
-// (x, y, z) / w, the inverse square, and the cone.
+// (x, y, z) / w, the inverse square, and the cone (its half-angle is in degrees).
 Incident illuminate(const PointLight& light, const glm::dvec3& X) {
     CG_TODO(
         "Task 14.5: the direction towards the light and its biradiance: one model for omni, spot and directional");

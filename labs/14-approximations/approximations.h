@@ -92,15 +92,15 @@ Rgba over(const Rgba& front, const Rgba& back);
 
 // §14.11.9: omni, spot and directional lights as one. position is homogeneous: w > 0 is a point
 // at (x, y, z) / w (omni or spot), w = 0 a light at infinity in the direction (x, y, z) from
-// the scene (directional). A spot lights only the directions within its cone, the angle between
-// the direction from the light and `axis` at most the cone's half-angle; an omni light is a
-// spot whose cone is every direction (cosHalfAngle = -1).
+// the scene (directional). A spot lights only the directions within its cone: the angle between
+// the direction from the light to the point and `axis` at most halfAngleDegrees (a point on the
+// cone's edge is lit). An omni light is a spot whose cone is every direction (180 degrees).
 struct PointLight {
     glm::dvec4 position{0.0, 1.0, 0.0, 1.0};
     Colour power{1.0};      // w > 0: the light's power if it shone in every direction, W; w = 0:
                             // the irradiance on a surface facing it, W/m^2
     glm::dvec3 axis{0.0, -1.0, 0.0}; // unit: the direction the cone points (w > 0 only)
-    double cosHalfAngle = -1;        // the cosine of the cone's half-angle, in [-1, 1]
+    double halfAngleDegrees = 180;   // the cone's half-angle, in (0, 180] DEGREES; 180: omni
 };
 
 // What a light sends to one point X: the direction towards it, and its biradiance, the
@@ -113,7 +113,8 @@ struct Incident {
 };
 
 // Task 14.5 (§14.11.6-14.11.9): the light's incident direction and biradiance at X. A light
-// exactly at X (r = 0) sends nothing: wi = (0, 0, 0), biradiance 0, distance 0.
+// exactly at X (r = 0) sends nothing: wi = (0, 0, 0), biradiance 0, distance 0. A point
+// outside a spot's cone gets the true wi and distance, and biradiance 0.
 Incident illuminate(const PointLight& light, const glm::dvec3& X);
 
 // ---------------------------------------------------------------- 14.6 shading

@@ -33,7 +33,6 @@ using namespace approx;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxSize = 2048; // --width, --height: the pictures are for looking, not printing
 
 // Calls each task once on a trivial input, so a run lists every unwritten task.
@@ -80,7 +79,7 @@ std::vector<PointLight> ofKind(const std::vector<PointLight>& lights, LightKind 
 // The spots with another cone, for the window's slider (degrees).
 std::vector<PointLight> withCone(std::vector<PointLight> lights, double degrees) {
     for (PointLight& l : lights)
-        if (kindOf(l) == LightKind::Spot) l.cosHalfAngle = std::cos(degrees * kPi / 180);
+        if (kindOf(l) == LightKind::Spot) l.halfAngleDegrees = degrees;
     return lights;
 }
 
@@ -121,7 +120,7 @@ int main(int argc, char** argv) {
         std::vector<Picture> pictures;
         auto make = [&](const std::string& name, const std::vector<PointLight>& some) {
             cg::Image image;
-            if (tasks.attempt(name, [&] { image = renderLights(scene, view, some, exposure); }))
+            if (tasks.attempt(name, [&] { image = renderLights(scene, view, some, exposure, flags.quiet); }))
                 pictures.push_back({name, image});
         };
         make("lights.png", lights);
@@ -139,7 +138,7 @@ int main(int argc, char** argv) {
             float s = float(smoothness), cone = 18, stops = float(std::log2(exposure));
             for (const PointLight& l : lights)
                 if (kindOf(l) == LightKind::Spot)
-                    cone = float(std::acos(l.cosHalfAngle) * 180 / kPi);
+                    cone = float(l.halfAngleDegrees);
             const float firstCone = cone;
             bool show[3] = {true, true, true};
             cg::runExplorer(

@@ -3,6 +3,7 @@
 #include "scene.h"
 #include "cg/error.h"
 #include "cg/plot.h"
+#include "cg/progress.h"
 #include "cg/timing.h"
 
 #include <algorithm>
@@ -95,7 +96,7 @@ std::vector<PointLight> parseLights(const std::string& text, const std::string& 
                 const double degrees = r.number("degrees", "half-angle");
                 if (!(degrees > 0 && degrees <= 180))
                     r.fail("the half-angle must be in (0, 180] degrees");
-                light.cosHalfAngle = std::cos(degrees * kPi / 180);
+                light.halfAngleDegrees = degrees;
             }
             light.power = r.power("W", "power R G B");
         }
@@ -117,7 +118,7 @@ std::vector<PointLight> readLightsFile(const std::string& path) {
 
 LightKind kindOf(const PointLight& light) {
     if (light.position.w == 0) return LightKind::Directional;
-    return light.cosHalfAngle > -1 ? LightKind::Spot : LightKind::Omni;
+    return light.halfAngleDegrees < 180 ? LightKind::Spot : LightKind::Omni;
 }
 
 const char* kindName(LightKind kind) {
@@ -180,9 +181,12 @@ namespace {
 
 // The radiance of every pixel in double, row by row; 0 where the ray misses.
 std::vector<Colour> radiance(const Scene& scene, const SceneView& view,
-                             const std::vector<PointLight>& lights) {
+                             const std::vector<PointLight>& lights, bool quiet = true) {
     std::vector<Colour> L(view.hits.size(), Colour(0.0));
+    cg::Progress progress("shading", long(view.hits.size()), quiet);
     for (std::size_t k = 0; k < view.hits.size(); ++k) {
+        if (view.width > 0 && k % std::size_t(view.width) == 0 && k > 0)
+            progress.advance(view.width);
         const cg::MeshHit& hit = view.hits[k];
         if (hit.triangle < 0) continue;
         const glm::dvec3 X = hit.origin + hit.t * hit.direction;
@@ -196,8 +200,8 @@ std::vector<Colour> radiance(const Scene& scene, const SceneView& view,
 } // namespace
 
 cg::Image renderLights(const Scene& scene, const SceneView& view,
-                       const std::vector<PointLight>& lights, double exposure) {
-    const std::vector<Colour> L = radiance(scene, view, lights);
+                       const std::vector<PointLight>& lights, double exposure, bool quiet) {
+    const std::vector<Colour> L = radiance(scene, view, lights, quiet);
     cg::Image image(view.width, view.height);
     for (int y = 0; y < view.height; ++y)
         for (int x = 0; x < view.width; ++x)

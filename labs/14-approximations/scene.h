@@ -56,9 +56,11 @@ SceneView viewScene(const Scene& scene, int width, int height);
 
 // The radiance each pixel sees, by your shade() at the surface point it sees (the sphere with
 // its own round normal, not the facet's), times `exposure`; 0 where it sees nothing.
-// Linear RGB in W/(m^2 sr), unclipped: a highlight may pass 1.
+// Linear RGB in W/(m^2 sr), unclipped: a highlight may pass 1. A progress bar on a terminal
+// unless quiet.
 cg::Image renderLights(const Scene& scene, const SceneView& view,
-                       const std::vector<PointLight>& lights, double exposure = 1);
+                       const std::vector<PointLight>& lights, double exposure = 1,
+                       bool quiet = true);
 
 // The banding picture (Tasks 14.1, 14.2): a dim ramp from 0 to 1/32 stored in 8-bit unorm
 // (top), half (middle) and float (bottom), each read back and shown 32 times brighter.

@@ -104,7 +104,7 @@ Rgba over(const Rgba& front, const Rgba& back) {
 }
 
 // Task 14.5 (§14.11.6-14.11.9): w = 0, a direction and no falloff; otherwise the point
-// (x, y, z) / w, the inverse square, and the cone.
+// (x, y, z) / w, the inverse square, and the cone (its half-angle is in degrees).
 Incident illuminate(const PointLight& light, const glm::dvec3& X) {
     Incident in;
     if (light.position.w == 0) {
@@ -118,8 +118,11 @@ Incident illuminate(const PointLight& light, const glm::dvec3& X) {
     if (r == 0) return in;
     in.wi = toLight / r;
     in.distance = r;
-    if (glm::dot(-in.wi, light.axis) < light.cosHalfAngle) return in; // outside the cone
     const double pi = 3.14159265358979323846;
+    if (light.halfAngleDegrees < 180) { // a spot: compare cosines, the cone's in radians
+        const double cosHalfAngle = std::cos(light.halfAngleDegrees * pi / 180);
+        if (glm::dot(-in.wi, light.axis) < cosHalfAngle) return in; // outside the cone
+    }
     in.biradiance = light.power / (4 * pi * r * r);
     return in;
 }

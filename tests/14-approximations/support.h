@@ -1,18 +1,16 @@
-// Lab 14-approximations: what the tests share: the references (Imath's half, GLM's unorm
-// packing, OpenImageIO's over), comparisons, and the scene's pictures as the driver makes them.
+// Lab 14-approximations: what the tests share: Imath's half (the reference for Task 14.2),
+// comparisons, and the scene's pictures as the driver makes them. OpenImageIO's conversions and
+// over are in reference_test.cpp alone (its headers are slow to compile).
 #pragma once
 #include "approximations.h"
 #include "cg/testing.h"
 #include "scene.h"
 
 #include <Imath/half.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <glm/geometric.hpp>
-#include <glm/gtc/packing.hpp>
 #include <gtest/gtest.h>
 #include <sstream>
 #include <string>
@@ -38,14 +36,6 @@ inline float imathDecode(std::uint16_t bits) {
     return float(h);
 }
 
-// GLM's unorm packing: round(clamp(v, 0, 1) * 255), and back as k / 255.
-inline std::uint8_t glmEncode(float v) {
-    return glm::packUnorm1x8(v);
-}
-inline float glmDecode(std::uint8_t k) {
-    return glm::unpackUnorm1x8(k);
-}
-
 inline float fromBits(std::uint32_t b) {
     float f;
     std::memcpy(&f, &b, sizeof f);
@@ -68,20 +58,6 @@ struct Words {
     }
     double uniform() { return double(next()) / 4294967296.0; }
 };
-
-// OpenImageIO's over on one pixel: front and back as 1 x 1 RGBA float images.
-inline approx::Rgba oiioOver(const approx::Rgba& front, const approx::Rgba& back) {
-    const OIIO::ImageSpec spec(1, 1, 4, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf a(spec), b(spec);
-    const float fa[4] = {float(front.r), float(front.g), float(front.b), float(front.a)};
-    const float fb[4] = {float(back.r), float(back.g), float(back.b), float(back.a)};
-    a.setpixel(0, 0, fa);
-    b.setpixel(0, 0, fb);
-    const OIIO::ImageBuf r = OIIO::ImageBufAlgo::over(a, b);
-    float out[4];
-    r.getpixel(0, 0, out);
-    return {out[0], out[1], out[2], out[3]};
-}
 
 // ---- comparisons --------------------------------------------------------------------------
 
@@ -130,8 +106,9 @@ inline Colour albedo(const approx::Material& m, const glm::dvec3& wo) {
 inline std::vector<PointLight> dataLights(const std::string& name) {
     return approx::readLightsFile(std::string(CG_LAB_DATA_DIR) + "/" + name);
 }
+// The test pictures are 128 x 96 (the driver's default is 160 x 120).
 inline cg::Image lightsPicture(const std::vector<PointLight>& lights, double smoothness = 64,
-                               int width = 160, int height = 120) {
+                               int width = 128, int height = 96) {
     const approx::Scene scene = approx::lightScene(smoothness);
     return approx::renderLights(scene, approx::viewScene(scene, width, height), lights);
 }
