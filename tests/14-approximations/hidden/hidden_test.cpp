@@ -45,7 +45,7 @@ TEST(Hidden, Task3_OtherMaterial) {
     m.glossy = {0.6, 0.6, 0.3};
     m.smoothness = 7;
     const glm::dvec3 n(0, 0, 1), wi = polar(0.5, 0.3), wo = polar(0.9, 0.3 + kPi / 2);
-    const glm::dvec3 h = glm::normalize(wi + wo);
+    const glm::dvec3 h = (wi + wo) / glm::length(wi + wo);
     const Colour want = m.lambertian / kPi + m.glossy * (15 / (8 * kPi)) * std::pow(h.z, 7.0);
     EXPECT_TRUE(near(blinnPhong(m, n, wi, wo), want)) << kHint;
     // A tilted normal: the same configuration rotated.
@@ -107,7 +107,7 @@ TEST(Hidden, Task6_OtherLights) {
     const glm::dvec3 n(0, 1, 0), wo = glm::normalize(glm::dvec3(0, 1, -1));
     const glm::dvec3 wa(0, 0.8, 0.6);
     const auto f = [&](const glm::dvec3& wi) {
-        const glm::dvec3 h = glm::normalize(wi + wo);
+        const glm::dvec3 h = (wi + wo) / glm::length(wi + wo);
         return 0.4 / kPi + 0.2 * (38 / (8 * kPi)) * std::pow(h.y, 30.0);
     };
     const double want = f(wa) * 200 / (4 * kPi * 25) * 0.8 + f(n) * 0.3;
