@@ -32,8 +32,8 @@ float decodeUnorm8(std::uint8_t code) {
 // Task 14.2 (§14.3.2): take the float's bits apart (std::memcpy), then round its significand to
 // 10 fraction bits, or to a multiple of 2^-24 below 2^-14; past 65504 it is infinity.
 std::uint16_t encodeHalf(float value) {
-    CG_TODO(
-        "Task 14.2: sign, exponent and fraction, rounded to nearest even; infinity past 65504; denormals");
+    CG_TODO("Task 14.2: sign, exponent and fraction, rounded to nearest even; infinity past 65504; "
+            "denormals");
 }
 
 // Task 14.2 (§14.3.2): the exponent field picks denormal, normal, or infinity and NaN.
@@ -66,8 +66,8 @@ Rgba over(const Rgba& front, const Rgba& back) {
 // Task 14.5 (§14.11.6-14.11.9): w = 0, a direction and no falloff; otherwise the point
 // (x, y, z) / w, the inverse square, and the cone (its half-angle is in degrees).
 Incident illuminate(const PointLight& light, const glm::dvec3& X) {
-    CG_TODO(
-        "Task 14.5: the direction towards the light and its biradiance: one model for omni, spot and directional");
+    CG_TODO("Task 14.5: the direction towards the light and its biradiance: one model for omni, "
+            "spot and directional");
 }
 
 // Task 14.6 (§14.11.2): each light's biradiance, times the BSDF, times the cosine at X.

@@ -97,8 +97,8 @@ Rgba over(const Rgba& front, const Rgba& back);
 // cone's edge is lit). An omni light is a spot whose cone is every direction (180 degrees).
 struct PointLight {
     glm::dvec4 position{0.0, 1.0, 0.0, 1.0};
-    Colour power{1.0};      // w > 0: the light's power if it shone in every direction, W; w = 0:
-                            // the irradiance on a surface facing it, W/m^2
+    Colour power{1.0}; // w > 0: the light's power if it shone in every direction, W; w = 0:
+                       // the irradiance on a surface facing it, W/m^2
     glm::dvec3 axis{0.0, -1.0, 0.0}; // unit: the direction the cone points (w > 0 only)
     double halfAngleDegrees = 180;   // the cone's half-angle, in (0, 180] DEGREES; 180: omni
 };
@@ -107,7 +107,7 @@ struct PointLight {
 // irradiance on a surface at X facing the light (W/m^2): power / (4 pi r^2) within the cone and
 // 0 outside it for a light at distance r, `power` itself for a directional light.
 struct Incident {
-    glm::dvec3 wi{0.0};    // unit, from X towards the light
+    glm::dvec3 wi{0.0};     // unit, from X towards the light
     Colour biradiance{0.0}; // W/m^2
     double distance = 0;    // r, m; infinity for a directional light
 };

@@ -57,8 +57,8 @@ cg::TaskSurvey surveyTasks() {
 // Made whole before a line is printed, so an unwritten task prints nothing half-way.
 void printFormats() {
     std::string table = "value          8-bit code   half bits      half reads back\n";
-    for (float v : {0.001f, 0.5f / 255, 0.5f, 1.0f, 1.5f, 3.14159265f, 65504.0f, 65519.0f,
-                    65520.0f, 1e-5f, 6e-8f, 2e-8f}) {
+    for (float v : {0.001f, 0.5f / 255, 0.5f, 1.0f, 1.5f, 3.14159265f, 65504.0f, 65519.0f, 65520.0f,
+                    1e-5f, 6e-8f, 2e-8f}) {
         const std::uint16_t h = encodeHalf(v);
         char line[120];
         std::snprintf(line, sizeof line, "%-14.9g %-12d 0x%04x         %.9g\n", double(v),
@@ -120,7 +120,8 @@ int main(int argc, char** argv) {
         std::vector<Picture> pictures;
         auto make = [&](const std::string& name, const std::vector<PointLight>& some) {
             cg::Image image;
-            if (tasks.attempt(name, [&] { image = renderLights(scene, view, some, exposure, flags.quiet); }))
+            if (tasks.attempt(
+                    name, [&] { image = renderLights(scene, view, some, exposure, flags.quiet); }))
                 pictures.push_back({name, image});
         };
         make("lights.png", lights);
@@ -137,8 +138,7 @@ int main(int argc, char** argv) {
         if (flags.window && tasks.written({"14.3", "14.5", "14.6"})) {
             float s = float(smoothness), cone = 18, stops = float(std::log2(exposure));
             for (const PointLight& l : lights)
-                if (kindOf(l) == LightKind::Spot)
-                    cone = float(l.halfAngleDegrees);
+                if (kindOf(l) == LightKind::Spot) cone = float(l.halfAngleDegrees);
             const float firstCone = cone;
             bool show[3] = {true, true, true};
             cg::runExplorer(
@@ -161,9 +161,11 @@ int main(int argc, char** argv) {
                     changed |= ImGui::SliderFloat("s", &s, 0.0f, 10000.0f, "%.3g",
                                                   ImGuiSliderFlags_Logarithmic);
                     ImGui::SetNextItemWidth(160);
-                    changed |= ImGui::SliderFloat("spot half-angle", &cone, 1.0f, 90.0f, "%.3g deg");
+                    changed |=
+                        ImGui::SliderFloat("spot half-angle", &cone, 1.0f, 90.0f, "%.3g deg");
                     ImGui::SetNextItemWidth(160);
-                    changed |= ImGui::SliderFloat("exposure (stops)", &stops, -10.0f, 10.0f, "%.2g");
+                    changed |=
+                        ImGui::SliderFloat("exposure (stops)", &stops, -10.0f, 10.0f, "%.2g");
                     return changed;
                 });
         } else if (flags.window) {

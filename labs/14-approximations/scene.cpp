@@ -82,8 +82,7 @@ std::vector<PointLight> parseLights(const std::string& text, const std::string& 
                                  kind + " takes " + std::to_string(want) + " numbers, found " +
                                      std::to_string(w.size() - 1));
         if (int(lights.size()) == kMaxLights)
-            throw cg::InputError(name, line,
-                                 "more than " + std::to_string(kMaxLights) + " lights");
+            throw cg::InputError(name, line, "more than " + std::to_string(kMaxLights) + " lights");
         LineReader r{w, name, line};
         PointLight light;
         if (kind == "directional") {
@@ -102,7 +101,8 @@ std::vector<PointLight> parseLights(const std::string& text, const std::string& 
         }
         lights.push_back(light);
     }
-    if (lights.empty()) throw cg::InputError(name + ": no lights (omni, spot or directional lines)");
+    if (lights.empty())
+        throw cg::InputError(name + ": no lights (omni, spot or directional lines)");
     return lights;
 }
 
@@ -242,9 +242,8 @@ float throughHalf(float v) {
 float throughFloat(float v) {
     return v;
 }
-const Format kFormats[] = {{"8-bit unorm", 1, throughUnorm8},
-                           {"half", 2, throughHalf},
-                           {"float", 4, throughFloat}};
+const Format kFormats[] = {
+    {"8-bit unorm", 1, throughUnorm8}, {"half", 2, throughHalf}, {"float", 4, throughFloat}};
 
 // The mean over the values that are not 0 of min(1, |stored - exact| / exact): 1 for a value
 // lost to clipping, underflow or overflow.
@@ -276,8 +275,8 @@ void runStudy(const Scene& scene, const std::vector<PointLight>& lights, int wid
     for (double v : values)
         brightest = std::max(brightest, v);
 
-    cg::CsvTable csv({"format", "bytes_per_value", "exposure", "mean_relative_error",
-                      "ns_per_value"});
+    cg::CsvTable csv(
+        {"format", "bytes_per_value", "exposure", "mean_relative_error", "ns_per_value"});
     std::vector<double> exposures;
     for (int k = -24; k <= 24; k += 2)
         exposures.push_back(std::ldexp(1.0, k));
@@ -299,8 +298,10 @@ void runStudy(const Scene& scene, const std::vector<PointLight>& lights, int wid
                         "mean relative error (1: the value is lost)");
     cg::LogLogPlot memory("Error against memory, by exposure", "bytes per value",
                           "mean relative error (1: the value is lost)");
-    cg::LogLogPlot time("Time against error at exposure 1", "nanoseconds per value (encode + decode, "
-                        "median of 7 runs)", "mean relative error");
+    cg::LogLogPlot time("Time against error at exposure 1",
+                        "nanoseconds per value (encode + decode, "
+                        "median of 7 runs)",
+                        "mean relative error");
     std::vector<std::vector<double>> errors(3);
     if (!quiet)
         std::printf("\nbrightest value %.3g W/(m^2 sr); %zu values\n%12s %12s %12s %12s\n",
@@ -317,8 +318,7 @@ void runStudy(const Scene& scene, const std::vector<PointLight>& lights, int wid
                         cg::CsvTable::number(e), cg::CsvTable::number(row[f]),
                         cg::CsvTable::number(ns[f])});
         }
-        if (!quiet)
-            std::printf("%12.3g %12.3g %12.3g %12.3g\n", e, row[0], row[1], row[2]);
+        if (!quiet) std::printf("%12.3g %12.3g %12.3g %12.3g\n", e, row[0], row[1], row[2]);
     }
     for (int f = 0; f < 3; ++f) {
         plot.add(kFormats[f].name, exposures, errors[std::size_t(f)]);

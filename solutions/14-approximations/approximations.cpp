@@ -45,7 +45,7 @@ std::uint16_t encodeHalf(float value) {
         const std::uint32_t exponent = (magnitude >> 23) - 127 + 15;
         const std::uint32_t fraction = magnitude & 0x7fffffu;
         std::uint32_t h = (exponent << 10) | (fraction >> 13);
-        const std::uint32_t rest = fraction & 0x1fffu; // the 13 bits dropped
+        const std::uint32_t rest = fraction & 0x1fffu;            // the 13 bits dropped
         if (rest > 0x1000u || (rest == 0x1000u && (h & 1u))) ++h; // a carry may raise e
         return std::uint16_t(sign | h);
     }

@@ -44,10 +44,9 @@ TEST(Unit, Task2_KnownPatterns) {
     const struct {
         float value;
         unsigned bits;
-    } cases[] = {{1.0f, 0x3c00},    {0.5f, 0x3800},        {-2.0f, 0xc000},
-                 {65504.0f, 0x7bff}, {0x1p-14f, 0x0400},    {0x1p-24f, 0x0001},
-                 {3.14159265f, 0x4248}, {0.1f, 0x2e66},     {1.0f / 3, 0x3555},
-                 {0.0f, 0x0000},    {1.5f, 0x3e00},        {-0.25f, 0xb400}};
+    } cases[] = {{1.0f, 0x3c00},     {0.5f, 0x3800},     {-2.0f, 0xc000},       {65504.0f, 0x7bff},
+                 {0x1p-14f, 0x0400}, {0x1p-24f, 0x0001}, {3.14159265f, 0x4248}, {0.1f, 0x2e66},
+                 {1.0f / 3, 0x3555}, {0.0f, 0x0000},     {1.5f, 0x3e00},        {-0.25f, 0xb400}};
     for (const auto& c : cases)
         EXPECT_EQ(hex(encodeHalf(c.value)), hex(c.bits))
             << "encodeHalf(" << c.value << "): 1 sign bit, 5 exponent bits (bias 15), 10 "
@@ -193,8 +192,8 @@ TEST(Unit, Task4_OverOfOpaqueAndClear) {
     // (0, 0, 0.5, 0.5) = (0.5, 0, 0.25, 0.75).
     const Rgba h = over({0.5, 0, 0, 0.5}, {0, 0, 0.5, 0.5});
     EXPECT_TRUE(near({h.r, h.g, h.b}, {0.5, 0.0, 0.25}) && std::fabs(h.a - 0.75) < 1e-15)
-        << "premultiplied over: front + (1 - front.a) back, alpha too; got (" << h.r << ", "
-        << h.g << ", " << h.b << ", " << h.a << ") (§14.10.2)";
+        << "premultiplied over: front + (1 - front.a) back, alpha too; got (" << h.r << ", " << h.g
+        << ", " << h.b << ", " << h.a << ") (§14.10.2)";
 }
 
 // ---------------------------------------------------------------- Task 14.5
@@ -268,8 +267,7 @@ TEST(Unit, Task5_DirectionalHasNoFalloff) {
             << "at " << str(X) << " got " << str(in.biradiance)
             << ": a directional light has no falloff, its irradiance is the same everywhere; "
                "1 / (4 pi r^2) is for lights at a finite distance only (§14.11.7, §14.11.9)";
-        EXPECT_TRUE(near(in.wi, {0, 1, 0}))
-            << "wi is the light's direction, made unit (§14.11.7)";
+        EXPECT_TRUE(near(in.wi, {0, 1, 0})) << "wi is the light's direction, made unit (§14.11.7)";
         EXPECT_TRUE(std::isinf(in.distance)) << "a light at infinity: distance infinity";
     }
 }
@@ -349,17 +347,15 @@ TEST(Images, Task5_SpotLight) {
 TEST(Images, Task5_DirectionalLight) {
     cg::testing::expectMatchesReference(
         "directional", lightsPicture(ofKind(dataLights("lights.txt"), LightKind::Directional)),
-        std::string("The bluish sun alone: the floor evenly lit, front to back. ") +
-            kPictureHint);
+        std::string("The bluish sun alone: the floor evenly lit, front to back. ") + kPictureHint);
 }
 
 // The same lights on a nearly matte sphere and on a sharp one: the normalization keeps the
 // sharp highlight small and bright.
 TEST(Images, Task3_HighlightsBySmoothness) {
     const std::vector<PointLight> lights = dataLights("lights.txt");
-    cg::testing::expectMatchesReference(
-        "smoothness-4", lightsPicture(lights, 4),
-        std::string("s = 4: a broad, dim sheen. ") + kPictureHint);
+    cg::testing::expectMatchesReference("smoothness-4", lightsPicture(lights, 4),
+                                        std::string("s = 4: a broad, dim sheen. ") + kPictureHint);
     cg::testing::expectMatchesReference(
         "smoothness-1024", lightsPicture(lights, 1024),
         std::string("s = 1024: tiny highlights, brighter than white. ") + kPictureHint);

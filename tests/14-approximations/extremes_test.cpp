@@ -26,7 +26,9 @@ TEST(Extremes, Task1_DimLightUnderflowsOnlyBelowHalfAStep) {
     for (int i = 0; i < 1000; ++i)
         lost += encodeUnorm8((float(i) + 0.5f) / 1000 / 255) == 0;
     EXPECT_EQ(lost, 500) << "of 1000 dim values evenly from 0 to 1/255, those under 1/510 "
-                            "become 0 and the rest code 1; " << lost << " became 0: is v * 255 "
+                            "become 0 and the rest code 1; "
+                         << lost
+                         << " became 0: is v * 255 "
                             "truncated instead of rounded (§14.3.1)?";
 }
 
@@ -96,7 +98,8 @@ TEST(Extremes, Task2_TiesRoundToEven) {
         << "just under 1 + 2^-10: the nearest half is 1 + 2^-10, not 1 (truncation). " << hint;
     EXPECT_EQ(hex(encodeHalf(2 - 0x1p-12f)), hex(0x4000))
         << "just under 2 the nearest half is 2: the carry out of the fraction raises the "
-           "exponent. " << hint;
+           "exponent. "
+        << hint;
 }
 
 // Guards against: a NaN turned into infinity (its payload in the low fraction bits, dropped by
@@ -162,8 +165,8 @@ TEST(Extremes, Task4_CoverageNeverSumsPast1) {
     double c = 0;
     for (int i = 0; i < 1000; ++i) {
         c = combineCoverage(c, 0.3);
-        ASSERT_LE(c, 1.0) << "after " << i + 1 << " surfaces of coverage 0.3 the pixel is "
-                          << c << " covered: coverage never sums past 1 (§14.10.2)";
+        ASSERT_LE(c, 1.0) << "after " << i + 1 << " surfaces of coverage 0.3 the pixel is " << c
+                          << " covered: coverage never sums past 1 (§14.10.2)";
     }
     EXPECT_GT(c, 0.999999) << "a thousand surfaces of 0.3 cover the pixel all but entirely";
     EXPECT_EQ(combineCoverage(1.0, 1.0), 1.0) << "two opaque surfaces cover the pixel once";
@@ -198,8 +201,7 @@ TEST(Extremes, Task5_LightAtThePoint) {
     light.position = {1, 2, 3, 1};
     light.power = Colour(50.0);
     const Incident in = illuminate(light, {1, 2, 3});
-    EXPECT_TRUE(near(in.biradiance, Colour(0.0)) && near(in.wi, Colour(0.0)) &&
-                in.distance == 0)
+    EXPECT_TRUE(near(in.biradiance, Colour(0.0)) && near(in.wi, Colour(0.0)) && in.distance == 0)
         << "a light exactly at X sends nothing, no NaN: wi 0, biradiance 0, distance 0; got wi "
         << str(in.wi) << ", biradiance " << str(in.biradiance);
     Material m;
@@ -252,7 +254,8 @@ TEST(Extremes, Task6_LightInTheTangentPlane) {
     PointLight light;
     light.position = {3, 0, 0, 1};
     light.power = Colour(1000.0);
-    const Colour L = shade(m, {light}, {0, 0, 0}, {0, 1, 0}, glm::normalize(glm::dvec3(-1, 1e-9, 0)));
+    const Colour L =
+        shade(m, {light}, {0, 0, 0}, {0, 1, 0}, glm::normalize(glm::dvec3(-1, 1e-9, 0)));
     EXPECT_TRUE(finite(L) && largest(L) == 0)
         << "a light in the tangent plane: max(0, n . wi) = 0, no light; got " << str(L)
         << " (§14.11.2)";

@@ -31,8 +31,9 @@ std::string whyHalfDiffers(float v, std::uint16_t got, std::uint16_t want) {
     if ((g == w + 1 || w == g + 1) && a == 0.5 * (lo + hi))
         return "a tie, exactly halfway between two halves, goes to the even fraction (round "
                "to nearest even, §14.3.2)";
-    if (g + 1 == w) return "rounded down: are the dropped bits truncated instead of rounded to "
-                           "the nearest (§14.3.2)?";
+    if (g + 1 == w)
+        return "rounded down: are the dropped bits truncated instead of rounded to "
+               "the nearest (§14.3.2)?";
     if (w + 1 == g) return "rounded up past the nearest half (§14.3.2)";
     return "1 sign bit, 5 exponent bits (bias 15), 10 fraction bits (§14.3.2)";
 }
@@ -167,10 +168,10 @@ TEST(Unit, Task4_OverMatchesOpenImageIO) {
         ASSERT_TRUE(near({got.r, got.g, got.b}, {want.r, want.g, want.b}, 1e-6) &&
                     std::fabs(got.a - want.a) < 1e-6)
             << "over((" << front.r << ", " << front.g << ", " << front.b << ", " << front.a
-            << "), (" << back.r << ", " << back.g << ", " << back.b << ", " << back.a
-            << ")): got (" << got.r << ", " << got.g << ", " << got.b << ", " << got.a
-            << "), OpenImageIO gives (" << want.r << ", " << want.g << ", " << want.b << ", "
-            << want.a << "). The colours are premultiplied already: front + (1 - front.a) "
+            << "), (" << back.r << ", " << back.g << ", " << back.b << ", " << back.a << ")): got ("
+            << got.r << ", " << got.g << ", " << got.b << ", " << got.a << "), OpenImageIO gives ("
+            << want.r << ", " << want.g << ", " << want.b << ", " << want.a
+            << "). The colours are premultiplied already: front + (1 - front.a) "
             << "back, with no extra factor of alpha on the front (§14.10.2)";
     }
 }

@@ -82,9 +82,8 @@ TEST(Hidden, Task5_OtherLights) {
         << "43.5 degrees off a 45-degree cone: lit. " << kHint;
     EXPECT_TRUE(near(illuminate(spot, {2.1, 0, 0}).biradiance, Colour(0.0)))
         << "46.4 degrees off a 45-degree cone: dark. " << kHint;
-    const std::vector<PointLight> parsed =
-        parseLights("spot 0 5 0  0 -1 0  10  100 100 100\ndirectional 0 0 1  0.5 0.5 0.5\n",
-                    "hidden.txt");
+    const std::vector<PointLight> parsed = parseLights(
+        "spot 0 5 0  0 -1 0  10  100 100 100\ndirectional 0 0 1  0.5 0.5 0.5\n", "hidden.txt");
     ASSERT_EQ(parsed.size(), 2u);
     const double t = 9.5 * kPi / 180; // just inside the 10-degree cone
     EXPECT_GT(illuminate(parsed[0], {5 * std::tan(t), 0, 0}).biradiance.x, 0) << kHint;
