@@ -365,6 +365,20 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/26-radiometry)
         PICTURE irradiance.png)
 endif()
 
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/27-brdfs)
+    # Boost.Math: the chi-square p-values (cg_chisquare) and the quadrature the tests integrate
+    # the BRDFs and densities with; both only in the tests.
+    find_package(Boost 1.71 REQUIRED)
+    cg_add_lab(27-brdfs
+        TITLE   "BRDFs: Lambertian, normalized Phong and Blinn-Phong, Cook-Torrance with GGX, Oren-Nayar, and their importance sampling"
+        HEADER  brdfs.h
+        STUDENT brdfs.cpp
+        GIVEN   material.cpp gallery.cpp
+        LIBS    cg_eyeray
+        TEST_LIBS cg_chisquare
+        PICTURE gallery.png)
+endif()
+
 if(EXISTS ${CMAKE_SOURCE_DIR}/labs/28-color)
     pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
     cg_add_lab(28-color

@@ -1,7 +1,7 @@
-// Lab 27-brdfs: scattering functions (book chapter 27, §27.3-27.8, and §14.9).
+// Lab 27-brdfs: scattering functions (book chapter 27, §27.3-27.8).
 //
 // A BRDF f(wi, wo) says how much of the light arriving from direction wi leaves towards wo
-// (§27.3, §14.9.1). Four models, each written three ways: its value (evaluation), a way to draw
+// (§27.3). Four models, each written three ways: its value (evaluation), a way to draw
 // directions wi from a density shaped like it (importance sampling, §27.5.5), and that density,
 // pdf(wi), with respect to solid angle. A renderer estimates the light leaving a point as the
 // average of f(wi, wo) L(wi) cos(theta_i) / pdf(wi) over sampled wi, so sampling and pdf must
@@ -20,7 +20,7 @@ namespace brdf {
 
 // ---------------------------------------------------------------- 27.1 Lambertian
 
-// Task 27.1 (§27.5.2, §14.9.2): the Lambertian BRDF, the same value for every pair of
+// Task 27.1 (§27.5.2): the Lambertian BRDF, the same value for every pair of
 // directions above the surface: albedo / pi (albedo in [0, 1], the fraction reflected).
 double lambertian(double albedo, const glm::dvec3& wi, const glm::dvec3& wo);
 
@@ -54,8 +54,10 @@ glm::dvec3 samplePhong(double n, const glm::dvec3& wo, glm::dvec2 u);
 // Task 27.2: that density at wi: (n + 1) / (2 pi) cos^n(alpha) above the surface, 0 below.
 double phongPdf(double n, const glm::dvec3& wo, const glm::dvec3& wi);
 
-// Task 27.2 (§14.9.3, §27.5.3): normalized Blinn-Phong, (n + 8) / (8 pi) cos^n(theta_h), theta_h
-// the angle between the normal and the half vector h = normalize(wi + wo).
+// Task 27.2 (§27.5.3): normalized Blinn-Phong, C cos^n(theta_h), theta_h the angle between the
+// normal and the half vector h = normalize(wi + wo), with C = (n + 2) (n + 4) / (8 pi (2^(-n/2)
+// + n)): the factor that makes the light reflected at normal incidence exactly 1 (the popular
+// (n + 8) / (8 pi) is its approximation for large n, and reflects a little more than 1).
 double blinnPhong(double n, const glm::dvec3& wi, const glm::dvec3& wo);
 // Task 27.2 (§27.5.5): draw the half vector h with density (n + 1) / (2 pi) cos^n(theta_h) about
 // the normal (cos(theta_h) = u.x^(1 / (n + 1)), phi = 2 pi u.y), and reflect wo about it:
@@ -86,10 +88,14 @@ double ggxPdf(double alpha, const glm::dvec3& wo, const glm::dvec3& wi);
 
 // ---------------------------------------------------------------- 27.4 Oren-Nayar
 
-// Task 27.4 (§27.8.4): the Oren-Nayar rough diffuse BRDF (its qualitative model) with the
-// facets' slope deviation sigma (radians): albedo / pi (A + B max(0, cos(phi_i - phi_o)) sin(a)
-// tan(b)), a = max(theta_i, theta_o), b = min(theta_i, theta_o), A = 1 - 0.5 s / (s + 0.33),
-// B = 0.45 s / (s + 0.09), s = sigma^2. sigma = 0 is Lambertian. Its sampling is Task 27.1's
+// Task 27.4 (§27.8.4): rough diffuse reflection after Oren and Nayar, in the form of Fujii's "A
+// tiny improvement of Oren-Nayar reflectance model", whose constants keep the reflected light
+// at most the incident light at every angle (the qualitative model's do not: at grazing angles
+// and small sigma it reflects up to 1.5% more than arrives). With s = wi . wo - cos(theta_i)
+// cos(theta_o), which is sin(theta_i) sin(theta_o) cos(phi_i - phi_o), and t = max(cos(theta_i),
+// cos(theta_o)) where s > 0 (1 where s <= 0):
+//     f = albedo (A + B s / t),  A = 1 / (pi + (pi / 2 - 2 / 3) sigma),  B = sigma A,
+// sigma in [0, 1] the surface's roughness. sigma = 0 is Lambertian. Its sampling is Task 27.1's
 // cosine-weighted density.
 double orenNayar(double albedo, double sigma, const glm::dvec3& wi, const glm::dvec3& wo);
 

@@ -4,6 +4,7 @@
 #include "cg/camera.h"
 #include "cg/eye_ray.h"
 #include "cg/parallel.h"
+#include "cg/progress.h"
 #include "cg/rng.h"
 
 #include <cmath>
@@ -62,14 +63,17 @@ std::vector<Material> galleryMaterials(double roughness) {
 }
 
 cg::ImageEstimate renderGallery(const std::vector<Material>& materials, int width, int height,
-                                int spp, uint64_t seed) {
+                                int spp, uint64_t seed, bool quiet) {
     const int count = int(materials.size());
     cg::Camera camera;
     camera.position = {0.0, 2.0, 14.0};
     camera.target = {0.0, 0.0, 0.0};
     camera.verticalFovDegrees = 13.0;
     cg::ImageEstimate out{cg::Image(width, height), cg::Image(width, height)};
-    cg::parallelTiles(width, height, 16, [&](const cg::Tile& tile) {
+    constexpr int kTile = 16;
+    cg::Progress progress("gallery", long((width + kTile - 1) / kTile) * ((height + kTile - 1) / kTile),
+                          quiet);
+    cg::parallelTiles(width, height, kTile, [&](const cg::Tile& tile) {
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
                 const cg::EyeRay ray = cg::eyeRayThrough(camera, width, height, x + 0.5, y + 0.5);
@@ -111,7 +115,7 @@ cg::ImageEstimate renderGallery(const std::vector<Material>& materials, int widt
                 out.mean.setRgb(x, y, tint * float(stats.mean()));
                 out.variance.setRgb(x, y, tint * tint * float(stats.varianceOfMean()));
             }
-    });
+    }, &progress);
     return out;
 }
 

@@ -22,8 +22,8 @@ struct Material {
 
 // The models' own parameters from the roughness r. Phong and Blinn-Phong: the exponent
 // 2 / r^2 - 2, whose lobe is about as wide as GGX's with alpha = r (Walter et al. 2007,
-// "Microfacet Models for Refraction through Rough Surfaces", §5.2). GGX: alpha = r. Oren-Nayar:
-// sigma = r radians (r = 1 is 57 degrees of slope deviation, very rough).
+// "Microfacet Models for Refraction through Rough Surfaces", their section 5.2). GGX: alpha = r.
+// Oren-Nayar (Fujii's form): sigma = r.
 double phongExponent(double roughness);
 double ggxAlpha(double roughness);
 double orenNayarSigma(double roughness);

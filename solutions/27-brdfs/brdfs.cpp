@@ -1,4 +1,4 @@
-// Lab 27-brdfs: your file. Book chapter 27, "Materials and Scattering" (§27.3-27.8), and §14.9.
+// Lab 27-brdfs: your file. Book chapter 27, "Materials and Scattering" (§27.3-27.8).
 //
 // Tasks, in order (handouts/27-brdfs.md has the details, the pictures and the extremes):
 //   27.1 lambertian, sampleUniform, uniformPdf,        the Lambertian BRDF; uniform and
@@ -72,11 +72,12 @@ double phongPdf(double n, const glm::dvec3& wo, const glm::dvec3& wi) {
     return (n + 1) / (2 * kPi) * std::pow(c, n);
 }
 
-// Task 27.2 (§14.9.3): (n + 8) / (8 pi) (n . h)^n.
+// Task 27.2 (§27.5.3): (n + 2) (n + 4) / (8 pi (2^(-n/2) + n)) (n . h)^n.
 double blinnPhong(double n, const glm::dvec3& wi, const glm::dvec3& wo) {
     if (wi.z <= 0 || wo.z <= 0) return 0.0;
     const glm::dvec3 h = glm::normalize(wi + wo);
-    return (n + 8) / (8 * kPi) * std::pow(std::max(0.0, h.z), n);
+    const double norm = (n + 2) * (n + 4) / (8 * kPi * (std::exp2(-n / 2) + n));
+    return norm * std::pow(std::max(0.0, h.z), n);
 }
 
 // Task 27.2 (§27.5.5): h about the normal with density (n + 1) / (2 pi) cos^n, wo reflected.
@@ -139,19 +140,15 @@ double ggxPdf(double alpha, const glm::dvec3& wo, const glm::dvec3& wi) {
     return ggxD(alpha, h) * h.z / (4 * woh);
 }
 
-// Task 27.4 (§27.8.4): cos(phi_i - phi_o) sin(a) tan(b) from the directions' components: the
-// azimuths' cosine is the dot product of the directions' projections onto the surface, over
-// their lengths sin(theta_i) sin(theta_o); sin(a) tan(b) = sin(a) sin(b) / cos(b).
+// Task 27.4 (§27.8.4): Fujii's constants; s from the dot product, t the larger cosine where the
+// directions face the same way (s > 0), so that s / t stays at most 1.
 double orenNayar(double albedo, double sigma, const glm::dvec3& wi, const glm::dvec3& wo) {
     if (wi.z <= 0 || wo.z <= 0) return 0.0;
-    const double s = sigma * sigma;
-    const double A = 1 - 0.5 * s / (s + 0.33);
-    const double B = 0.45 * s / (s + 0.09);
-    // sin(theta_i) sin(theta_o) max(0, cos(phi_i - phi_o)): the projections' dot product.
-    const double projected = std::max(0.0, wi.x * wo.x + wi.y * wo.y);
-    // b is the smaller angle, the larger cosine; sin(a) tan(b) = sin(a) sin(b) / cos(b).
-    const double cosB = std::max(wi.z, wo.z);
-    return albedo / kPi * (A + B * projected / cosB);
+    const double A = 1 / (kPi + (kPi / 2 - 2.0 / 3) * sigma);
+    const double B = sigma * A;
+    const double s = glm::dot(wi, wo) - wi.z * wo.z;
+    const double t = s > 0 ? std::max(wi.z, wo.z) : 1.0;
+    return albedo * (A + B * s / t);
 }
 
 } // namespace brdf
