@@ -16,8 +16,8 @@ std::vector<Material> galleryMaterials(double roughness);
 
 // The picture (width x height pixels, height = width / 4 for round spheres), spp samples per
 // pixel, and each pixel's variance (cg::ImageEstimate). Deterministic for a seed: every pixel's
-// numbers come from cg::Rng::forPixel.
+// numbers come from cg::Rng::forPixel. A progress bar on a terminal unless quiet.
 cg::ImageEstimate renderGallery(const std::vector<Material>& materials, int width, int height,
-                                int spp, uint64_t seed);
+                                int spp, uint64_t seed, bool quiet = true);
 
 } // namespace brdf

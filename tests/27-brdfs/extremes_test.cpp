@@ -66,8 +66,9 @@ TEST(Extremes, Task2_BelowTheSurfaceScattersNothing) {
         EXPECT_EQ(blinnPhongPdf(n, kUp, kBelow), 0.0) << "blinnPhongPdf(wi below). " << hint;
         // A sample under the surface is returned all the same; its density is 0.
         const glm::dvec3 w = samplePhong(n, dir(radians(80)), {0.9, 0.5});
-        if (w.z <= 0)
+        if (w.z <= 0) {
             EXPECT_EQ(phongPdf(n, dir(radians(80)), w), 0.0) << "phongPdf(a sample below). " << hint;
+        }
     }
 }
 
@@ -140,10 +141,11 @@ TEST(Extremes, Task3_RoughnessLimitsConserveEnergy) {
                                    std::to_string(int(degrees)) + " degrees",
                             "D G F / (4 cos_i cos_o) with the density D cos(theta_h) / (4 wo . h) "
                             "(§27.8.3).");
-            if (alpha < 0.01)
+            if (alpha < 0.01) {
                 EXPECT_GT(s.mean(), 0.95) << "a near-mirror metal (f0 = 1) at " << degrees
                                           << " degrees reflects " << s.mean()
                                           << ", not nearly all: D, G or the density is off";
+            }
         }
 }
 

@@ -1,6 +1,6 @@
 // Lab 27 hidden variants: other exponents, roughnesses, angles and seeds, so that code fitted
 // to the visible tests' numbers fails. Self-contained: the grader runs it without this folder.
-#include "support.h"
+#include "../support.h"
 
 using namespace brdf;
 using namespace brdftest;
