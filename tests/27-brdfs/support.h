@@ -182,18 +182,21 @@ inline Fit fitDirections(const std::function<glm::dvec3(glm::dvec2)>& draw,
 
 // Expects the sampler to fit the density it claims, with the numbers behind the verdict.
 inline void expectFits(const Fit& fit, const std::string& what, const std::string& hint) {
+    // The likely mistake first: the grader's reason keeps the message's beginning.
     std::ostringstream o;
-    o << what << ": chi-square " << fit.chi.statistic << " with " << fit.chi.degreesOfFreedom
-      << " degrees of freedom, p = " << fit.chi.pValue << " (the test needs p > "
-      << sidakSignificance() << ", significance 0.01 Sidak-corrected for " << kChiSquareTests
-      << " tests); " << fit.below << " samples fell below the surface where the density leaves "
-      << fit.belowExpected << " for it, and the density integrates to " << fit.hemisphereMass
-      << " over the hemisphere. ";
+    o << what << ": the samples do not have the density the pdf claims. ";
     if (fit.hemisphereMass > 1.001)
-        o << "A density that integrates to more than 1 is not the density of any sampler. ";
-    if (fit.below > fit.belowExpected + 5 * std::sqrt(fit.belowExpected + 1))
-        o << "Too many samples below the surface: check the sign of the sampled cosine. ";
-    EXPECT_GT(fit.chi.pValue, sidakSignificance()) << o.str() << hint;
+        o << "The pdf integrates to " << fit.hemisphereMass
+          << " over the hemisphere: more than 1 is the density of no sampler. ";
+    else if (fit.below > fit.belowExpected + 5 * std::sqrt(fit.belowExpected + 1))
+        o << fit.below << " samples fell below the surface where the pdf leaves room for "
+          << fit.belowExpected << ". ";
+    o << hint << " (chi-square " << fit.chi.statistic << " with " << fit.chi.degreesOfFreedom
+      << " degrees of freedom, p = " << fit.chi.pValue << "; the test needs p > "
+      << sidakSignificance() << ", significance 0.01 Sidak-corrected for " << kChiSquareTests
+      << " tests; " << fit.below << " samples below the surface, " << fit.belowExpected
+      << " expected there.)";
+    EXPECT_GT(fit.chi.pValue, sidakSignificance()) << o.str();
 }
 
 } // namespace brdftest
