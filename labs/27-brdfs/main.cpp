@@ -154,7 +154,8 @@ void runStudy(const fs::path& out, double roughness, uint64_t seed) {
                 const double t =
                     cg::medianSeconds(5, [&] { furnace(m, thetaO, n, rng, s.draw, s.density); });
                 times.push_back(t);
-                rmse.push_back(std::max(1e-12, std::sqrt(squared / seeds)));
+                // 0 for a zero-variance estimator (Lambertian by its cosine): left off the log axes.
+                rmse.push_back(std::sqrt(squared / seeds));
                 csv.addRow({modelName(model), s.name, cg::CsvTable::number(n),
                             cg::CsvTable::number(rmse.back()), cg::CsvTable::number(perSample),
                             cg::CsvTable::number(t)});
@@ -168,7 +169,9 @@ void runStudy(const fs::path& out, double roughness, uint64_t seed) {
         }
         std::printf("  %-14s%s\n", modelName(model), row.c_str());
     }
-    plot.setLegendCorner(cg::Corner::BottomLeft);
+    plot.setXDecades({-6, 0}); // room right of the lines for the legend
+    plot.setYDecades({-4, 0});
+    plot.setLegendCorner(cg::Corner::TopRight);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 900, 640);
     std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());

@@ -196,6 +196,8 @@ inline void expectFits(const Fit& fit, const std::string& what, const std::strin
       << sidakSignificance() << ", significance 0.01 Sidak-corrected for " << kChiSquareTests
       << " tests; " << fit.below << " samples below the surface, " << fit.belowExpected
       << " expected there.)";
+    // In the XML report (--gtest_output=xml), for the handout's table of p-values.
+    ::testing::Test::RecordProperty("p_value", std::to_string(fit.chi.pValue));
     EXPECT_GT(fit.chi.pValue, sidakSignificance()) << o.str();
 }
 
