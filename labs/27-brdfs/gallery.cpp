@@ -19,8 +19,10 @@ constexpr double kPi = 3.14159265358979323846;
 // The scene: unit spheres in a row along x, seen from above the row's middle.
 constexpr double kSpacing = 2.4;
 const glm::dvec3 kSunDirection = glm::normalize(glm::dvec3(-1.0, 1.6, 1.4)); // towards the sun
-const double kSunCosRadius = std::cos(12.0 * kPi / 180); // the sun's angular radius, 12 degrees
-constexpr double kSunRadiance = 20.0; // irradiance 20 pi sin^2(12 deg) = 2.7 facing it
+// A large sun (20 degrees in radius), so that directions drawn by the BRDFs alone find it often
+// enough for a smooth picture at a few hundred samples.
+const double kSunCosRadius = std::cos(20.0 * kPi / 180);
+constexpr double kSunRadiance = 7.5; // irradiance 7.5 pi sin^2(20 deg) = 2.76 facing it
 constexpr double kSkyRadiance = 0.2;  // every other direction, above and below
 const glm::vec3 kTints[] = {{1.0f, 0.55f, 0.35f}, {0.45f, 0.75f, 1.0f}, {0.55f, 1.0f, 0.5f},
                             {1.0f, 0.85f, 0.4f}, {0.85f, 0.6f, 1.0f}};
