@@ -116,8 +116,11 @@ TEST(Unit, Task2_PhongValues) {
         EXPECT_NEAR(phong(n, mirror(wo), wo), (n + 2) / (2 * kPi), 1e-12 * n)
             << "at the mirror direction the lobe is at its peak (n + 2) / (2 pi). " << kPhongHint;
         const glm::dvec3 wi = dir(0.9, 3.0);
-        const double c = std::max(0.0, glm::dot(wi, mirror(wo)));
-        EXPECT_NEAR(phong(n, wi, wo), (n + 2) / (2 * kPi) * std::pow(c, n), 1e-12 * n)
+        // cos(alpha) from the angles: wo's mirror has the same polar angle, azimuth + pi.
+        const double cosAlpha = std::cos(0.9) * std::cos(0.6) +
+                                std::sin(0.9) * std::sin(0.6) * std::cos(3.0 - (0.4 + kPi));
+        EXPECT_NEAR(phong(n, wi, wo), (n + 2) / (2 * kPi) * std::pow(std::max(0.0, cosAlpha), n),
+                    1e-12 * n)
             << kPhongHint;
     }
 }
@@ -235,9 +238,9 @@ TEST(Unit, Task3_MatchesTheTangentForms) {
         }
     for (const auto& [wi, wo] : pairsAbove(50, 3)) {
         const double alpha = 0.4, f0 = 0.3;
-        const glm::dvec3 h = glm::normalize(wi + wo);
-        const double f = f0 + (1 - f0) * std::pow(1 - glm::dot(wo, h), 5);
-        const double expect = ggxByTangent(alpha, h.z) * smithByTangent(alpha, wi.z) *
+        const glm::dvec3 half = (wi + wo) / glm::length(wi + wo);
+        const double f = f0 + (1 - f0) * std::pow(1 - glm::dot(wo, half), 5);
+        const double expect = ggxByTangent(alpha, half.z) * smithByTangent(alpha, wi.z) *
                               smithByTangent(alpha, wo.z) * f / (4 * wi.z * wo.z);
         ASSERT_NEAR(cookTorrance(alpha, f0, wi, wo), expect, 1e-9 * expect)
             << "Cook-Torrance with Schlick's F = f0 + (1 - f0)(1 - wo . h)^5 (§27.8.1). "
@@ -313,7 +316,7 @@ double orenNayarByAngles(double albedo, double sigma, double ti, double pi, doub
     const double A = 1 / (kPi + (kPi / 2 - 2.0 / 3) * sigma), B = sigma * A;
     const double s = std::sin(ti) * std::sin(to) * std::cos(pi - po);
     const double t = s > 0 ? std::cos(std::min(ti, to)) : 1.0;
-    return albedo * (A + B * s / t);
+    return albedo * A + albedo * B * s / t;
 }
 
 TEST(Unit, Task4_MatchesTheAngleForm) {
