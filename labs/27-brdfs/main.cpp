@@ -61,8 +61,8 @@ cg::TaskSurvey surveyBrdfTasks() {
 // f cos over the hemisphere, estimated from n directions drawn by `sample` with density `pdf`.
 using Sampler = std::function<glm::dvec3(const Material&, const glm::dvec3& wo, glm::dvec2 u)>;
 using Density = std::function<double(const Material&, const glm::dvec3& wo, const glm::dvec3&)>;
-cg::RunningStats furnace(const Material& m, double thetaO, int n, cg::Rng& rng,
-                         const Sampler& draw, const Density& density) {
+cg::RunningStats furnace(const Material& m, double thetaO, int n, cg::Rng& rng, const Sampler& draw,
+                         const Density& density) {
     const glm::dvec3 wo(std::sin(thetaO), 0.0, std::cos(thetaO));
     cg::RunningStats s;
     for (int i = 0; i < n; ++i) {
@@ -122,15 +122,18 @@ void printAlbedos(double roughness, uint64_t seed, cg::TaskSurvey& tasks) {
 void runStudy(const fs::path& out, double roughness, uint64_t seed) {
     const int seeds = 16;
     const double thetaO = M_PI / 4;
-    cg::CsvTable csv({"model", "strategy", "samples", "rmse", "variance_per_sample",
-                      "median_seconds"});
+    cg::CsvTable csv(
+        {"model", "strategy", "samples", "rmse", "variance_per_sample", "median_seconds"});
     cg::LogLogPlot plot("White-furnace albedo at 45 degrees: error against time", "seconds",
                         "RMSE over 16 seeds");
     std::printf("\nvariance per sample of the albedo at 45 degrees (roughness %g):\n", roughness);
     std::printf("  %-14s %14s %14s %14s\n", "model", "importance", "cosine", "uniform");
     // One colour per model, darker for the cosine density and paler for uniform directions.
-    const glm::vec3 palette[] = {{0.85f, 0.3f, 0.1f}, {0.1f, 0.35f, 0.85f}, {0.1f, 0.6f, 0.2f},
-                                 {0.75f, 0.55f, 0.0f}, {0.55f, 0.2f, 0.75f}};
+    const glm::vec3 palette[] = {{0.85f, 0.3f, 0.1f},
+                                 {0.1f, 0.35f, 0.85f},
+                                 {0.1f, 0.6f, 0.2f},
+                                 {0.75f, 0.55f, 0.0f},
+                                 {0.55f, 0.2f, 0.75f}};
     const float shade[] = {1.0f, 0.55f, 0.3f};
     for (Model model : allModels()) {
         const Material m = white(model, roughness);
@@ -154,7 +157,8 @@ void runStudy(const fs::path& out, double roughness, uint64_t seed) {
                 const double t =
                     cg::medianSeconds(5, [&] { furnace(m, thetaO, n, rng, s.draw, s.density); });
                 times.push_back(t);
-                // 0 for a zero-variance estimator (Lambertian by its cosine): left off the log axes.
+                // 0 for a zero-variance estimator (Lambertian by its cosine): left off the log
+                // axes.
                 rmse.push_back(std::sqrt(squared / seeds));
                 csv.addRow({modelName(model), s.name, cg::CsvTable::number(n),
                             cg::CsvTable::number(rmse.back()), cg::CsvTable::number(perSample),
@@ -185,8 +189,8 @@ int main(int argc, char** argv) {
     cg::CommonFlags flags;
     flags.width = 320;
     flags.spp = 64;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kSpp | cg::kSeed | cg::kStudy |
-                                       cg::kQuiet);
+    cg::addCommonFlags(app, flags,
+                       cg::kOut | cg::kWidth | cg::kSpp | cg::kSeed | cg::kStudy | cg::kQuiet);
     // CLI::Range would print its bounds as 0.000000: say them as they are.
     const CLI::Validator roughnessRange(
         [](std::string& text) -> std::string {
@@ -203,8 +207,9 @@ int main(int argc, char** argv) {
 
     return cg::runMain(app, argc, argv, [&] {
         if (flags.width < 8)
-            throw cg::InputError("--width: at least 8 pixels (the gallery is width / 4 high), not " +
-                                 std::to_string(flags.width));
+            throw cg::InputError(
+                "--width: at least 8 pixels (the gallery is width / 4 high), not " +
+                std::to_string(flags.width));
         cg::TaskSurvey tasks = surveyBrdfTasks();
         // The spheres whose models are written; the picture waits for all five.
         std::optional<cg::Image> gallery;
@@ -220,8 +225,7 @@ int main(int argc, char** argv) {
         }
         printAlbedos(roughness, flags.seed, tasks);
         if (flags.study)
-            tasks.attempt("study.csv and study.png",
-                          [&] { runStudy(out, roughness, flags.seed); });
+            tasks.attempt("study.csv and study.png", [&] { runStudy(out, roughness, flags.seed); });
         tasks.finish();
     });
 }

@@ -8,11 +8,16 @@ namespace brdf {
 
 const char* modelName(Model m) {
     switch (m) {
-    case Model::Lambertian: return "lambertian";
-    case Model::Phong: return "phong";
-    case Model::BlinnPhong: return "blinn-phong";
-    case Model::CookTorrance: return "cook-torrance";
-    case Model::OrenNayar: return "oren-nayar";
+    case Model::Lambertian:
+        return "lambertian";
+    case Model::Phong:
+        return "phong";
+    case Model::BlinnPhong:
+        return "blinn-phong";
+    case Model::CookTorrance:
+        return "cook-torrance";
+    case Model::OrenNayar:
+        return "oren-nayar";
     }
     throw std::logic_error("unknown model");
 }
@@ -35,11 +40,16 @@ double orenNayarSigma(double roughness) {
 
 double evaluate(const Material& m, const glm::dvec3& wi, const glm::dvec3& wo) {
     switch (m.model) {
-    case Model::Lambertian: return lambertian(m.albedo, wi, wo);
-    case Model::Phong: return m.albedo * phong(phongExponent(m.roughness), wi, wo);
-    case Model::BlinnPhong: return m.albedo * blinnPhong(phongExponent(m.roughness), wi, wo);
-    case Model::CookTorrance: return m.albedo * cookTorrance(ggxAlpha(m.roughness), m.f0, wi, wo);
-    case Model::OrenNayar: return orenNayar(m.albedo, orenNayarSigma(m.roughness), wi, wo);
+    case Model::Lambertian:
+        return lambertian(m.albedo, wi, wo);
+    case Model::Phong:
+        return m.albedo * phong(phongExponent(m.roughness), wi, wo);
+    case Model::BlinnPhong:
+        return m.albedo * blinnPhong(phongExponent(m.roughness), wi, wo);
+    case Model::CookTorrance:
+        return m.albedo * cookTorrance(ggxAlpha(m.roughness), m.f0, wi, wo);
+    case Model::OrenNayar:
+        return orenNayar(m.albedo, orenNayarSigma(m.roughness), wi, wo);
     }
     throw std::logic_error("unknown model");
 }
@@ -47,10 +57,14 @@ double evaluate(const Material& m, const glm::dvec3& wi, const glm::dvec3& wo) {
 double pdf(const Material& m, const glm::dvec3& wo, const glm::dvec3& wi) {
     switch (m.model) {
     case Model::Lambertian:
-    case Model::OrenNayar: return cosinePdf(wi);
-    case Model::Phong: return phongPdf(phongExponent(m.roughness), wo, wi);
-    case Model::BlinnPhong: return blinnPhongPdf(phongExponent(m.roughness), wo, wi);
-    case Model::CookTorrance: return ggxPdf(ggxAlpha(m.roughness), wo, wi);
+    case Model::OrenNayar:
+        return cosinePdf(wi);
+    case Model::Phong:
+        return phongPdf(phongExponent(m.roughness), wo, wi);
+    case Model::BlinnPhong:
+        return blinnPhongPdf(phongExponent(m.roughness), wo, wi);
+    case Model::CookTorrance:
+        return ggxPdf(ggxAlpha(m.roughness), wo, wi);
     }
     throw std::logic_error("unknown model");
 }
@@ -58,10 +72,14 @@ double pdf(const Material& m, const glm::dvec3& wo, const glm::dvec3& wi) {
 glm::dvec3 sample(const Material& m, const glm::dvec3& wo, glm::dvec2 u) {
     switch (m.model) {
     case Model::Lambertian:
-    case Model::OrenNayar: return sampleCosine(u);
-    case Model::Phong: return samplePhong(phongExponent(m.roughness), wo, u);
-    case Model::BlinnPhong: return sampleBlinnPhong(phongExponent(m.roughness), wo, u);
-    case Model::CookTorrance: return sampleGgx(ggxAlpha(m.roughness), wo, u);
+    case Model::OrenNayar:
+        return sampleCosine(u);
+    case Model::Phong:
+        return samplePhong(phongExponent(m.roughness), wo, u);
+    case Model::BlinnPhong:
+        return sampleBlinnPhong(phongExponent(m.roughness), wo, u);
+    case Model::CookTorrance:
+        return sampleGgx(ggxAlpha(m.roughness), wo, u);
     }
     throw std::logic_error("unknown model");
 }

@@ -10,7 +10,8 @@ namespace brdf {
 
 enum class Model { Lambertian, Phong, BlinnPhong, CookTorrance, OrenNayar };
 constexpr int kModels = 5;
-const char* modelName(Model m); // "lambertian", "phong", "blinn-phong", "cook-torrance", "oren-nayar"
+// "lambertian", "phong", "blinn-phong", "cook-torrance", "oren-nayar"
+const char* modelName(Model m);
 const std::vector<Model>& allModels();
 
 struct Material {

@@ -119,8 +119,7 @@ double cookTorrance(double alpha, double f0, const glm::dvec3& wi, const glm::dv
     const glm::dvec3 h = glm::normalize(wi + wo);
     const double c = std::clamp(glm::dot(wo, h), 0.0, 1.0);
     const double fresnel = f0 + (1 - f0) * std::pow(1 - c, 5);
-    return ggxD(alpha, h) * smithG1(alpha, wi) * smithG1(alpha, wo) * fresnel /
-           (4 * wi.z * wo.z);
+    return ggxD(alpha, h) * smithG1(alpha, wi) * smithG1(alpha, wo) * fresnel / (4 * wi.z * wo.z);
 }
 
 // Task 27.3 (§27.5.5): cos^2 = 1 / (1 + tan^2), tan^2 = alpha^2 u / (1 - u).

@@ -7,7 +7,7 @@ using namespace brdftest;
 
 namespace {
 
-const glm::dvec3 kBelow = dir(radians(120), 0.3); // under the surface
+const glm::dvec3 kBelow = dir(radians(120), 0.3);              // under the surface
 const glm::dvec3 kGrazing = {std::sqrt(1 - 1e-18), 0.0, 1e-9}; // cos(theta) = 1e-9
 const glm::dvec3 kGrazingOpposite = {-std::sqrt(1 - 1e-18), 0.0, 1e-9};
 const glm::dvec3 kUp = dir(radians(30), 2.0);
@@ -31,13 +31,13 @@ TEST(Extremes, Task1_BelowTheSurfaceScattersNothing) {
 // a direction off the unit sphere.
 TEST(Extremes, Task1_SamplersAtTheEndsOfTheUnitSquare) {
     const double top = std::nextafter(1.0, 0.0);
-    for (glm::dvec2 u : {glm::dvec2(0, 0), glm::dvec2(top, top), glm::dvec2(0, top),
-                         glm::dvec2(top, 0)})
+    for (glm::dvec2 u :
+         {glm::dvec2(0, 0), glm::dvec2(top, top), glm::dvec2(0, top), glm::dvec2(top, 0)})
         for (const glm::dvec3& w : {sampleUniform(u), sampleCosine(u)}) {
             EXPECT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z) &&
                         w.z >= 0 && std::abs(glm::length(w) - 1) < 1e-12)
-                << "u = (" << u.x << ", " << u.y << ") gave (" << w.x << ", " << w.y << ", "
-                << w.z << "): clamp 1 - z^2 at 0 before its square root (§27.5.5)";
+                << "u = (" << u.x << ", " << u.y << ") gave (" << w.x << ", " << w.y << ", " << w.z
+                << "): clamp 1 - z^2 at 0 before its square root (§27.5.5)";
         }
 }
 
@@ -67,7 +67,8 @@ TEST(Extremes, Task2_BelowTheSurfaceScattersNothing) {
         // A sample under the surface is returned all the same; its density is 0.
         const glm::dvec3 w = samplePhong(n, dir(radians(80)), {0.9, 0.5});
         if (w.z <= 0) {
-            EXPECT_EQ(phongPdf(n, dir(radians(80)), w), 0.0) << "phongPdf(a sample below). " << hint;
+            EXPECT_EQ(phongPdf(n, dir(radians(80)), w), 0.0)
+                << "phongPdf(a sample below). " << hint;
         }
     }
 }
@@ -79,10 +80,10 @@ TEST(Extremes, Task2_NearMirrorConservesEnergy) {
     const double n = 2 / (1e-4 * 1e-4) - 2;
     for (double degrees : {0.0, 45.0, 85.0}) {
         const glm::dvec3 wo = dir(radians(degrees), 0.2);
-        const cg::RunningStats p = furnaceSampled(
-            [&](const glm::dvec3& wi) { return phong(n, wi, wo); },
-            [&](glm::dvec2 u) { return samplePhong(n, wo, u); },
-            [&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); }, 4096, 700);
+        const cg::RunningStats p =
+            furnaceSampled([&](const glm::dvec3& wi) { return phong(n, wi, wo); },
+                           [&](glm::dvec2 u) { return samplePhong(n, wo, u); },
+                           [&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); }, 4096, 700);
         expectAtMostOne(p, "Phong with n = 2e8 at " + std::to_string(int(degrees)) + " degrees",
                         "(n + 2) / (2 pi) cos^n: with n this large, pow(cos, n) underflows "
                         "gracefully; nothing else may overflow (§27.5.3).");
@@ -93,8 +94,8 @@ TEST(Extremes, Task2_NearMirrorConservesEnergy) {
             [&](const glm::dvec3& wi) { return blinnPhong(n, wi, wo); },
             [&](glm::dvec2 u) { return sampleBlinnPhong(n, wo, u); },
             [&](const glm::dvec3& wi) { return blinnPhongPdf(n, wo, wi); }, 4096, 710);
-        expectAtMostOne(b, "Blinn-Phong with n = 2e8 at " + std::to_string(int(degrees)) +
-                               " degrees",
+        expectAtMostOne(b,
+                        "Blinn-Phong with n = 2e8 at " + std::to_string(int(degrees)) + " degrees",
                         "(n + 2) (n + 4) / (8 pi (2^(-n/2) + n)): 2^(-n/2) underflows to 0, "
                         "and (n + 2) (n + 4) is 4e16, well inside a double (§27.5.3).");
     }
@@ -109,8 +110,9 @@ TEST(Extremes, Task3_GrazingAnglesStayFinite) {
     for (double alpha : {1e-4, 0.5, 1.0}) {
         expectFiniteAndNotNegative(ggxD(alpha, kGrazing), "ggxD(grazing)", hint);
         expectFiniteAndNotNegative(smithG1(alpha, kGrazing), "smithG1(grazing)", hint);
-        for (const auto& [a, b] : {std::pair{kGrazing, kGrazing}, std::pair{kGrazing, kUp},
-                                   std::pair{kUp, kGrazing}, std::pair{kGrazing, kGrazingOpposite}}) {
+        for (const auto& [a, b] :
+             {std::pair{kGrazing, kGrazing}, std::pair{kGrazing, kUp}, std::pair{kUp, kGrazing},
+              std::pair{kGrazing, kGrazingOpposite}}) {
             expectFiniteAndNotNegative(cookTorrance(alpha, 1, a, b), "cookTorrance", hint);
             expectFiniteAndNotNegative(ggxPdf(alpha, b, a), "ggxPdf", hint);
         }
@@ -137,14 +139,15 @@ TEST(Extremes, Task3_RoughnessLimitsConserveEnergy) {
                 [&](const glm::dvec3& wi) { return cookTorrance(alpha, 1, wi, wo); },
                 [&](glm::dvec2 u) { return sampleGgx(alpha, wo, u); },
                 [&](const glm::dvec3& wi) { return ggxPdf(alpha, wo, wi); }, 4096, 720);
-            expectAtMostOne(s, "Cook-Torrance (alpha " + std::to_string(alpha) + ") at " +
-                                   std::to_string(int(degrees)) + " degrees",
+            expectAtMostOne(s,
+                            "Cook-Torrance (alpha " + std::to_string(alpha) + ") at " +
+                                std::to_string(int(degrees)) + " degrees",
                             "D G F / (4 cos_i cos_o) with the density D cos(theta_h) / (4 wo . h) "
                             "(§27.8.3).");
             if (alpha < 0.01) {
-                EXPECT_GT(s.mean(), 0.95) << "a near-mirror metal (f0 = 1) at " << degrees
-                                          << " degrees reflects " << s.mean()
-                                          << ", not nearly all: D, G or the density is off";
+                EXPECT_GT(s.mean(), 0.95)
+                    << "a near-mirror metal (f0 = 1) at " << degrees << " degrees reflects "
+                    << s.mean() << ", not nearly all: D, G or the density is off";
             }
         }
 }

@@ -22,8 +22,7 @@ cg::testing::StatisticalCheck sphereCheck() {
 void expectSphere(Model model, const std::string& name, const std::string& hint) {
     const Material m{model, 0.8, 0.3, 0.9};
     cg::testing::expectConvergesTo(
-        name,
-        [&](int spp, uint64_t seed) { return renderGallery({m}, 24, 24, spp, seeded(seed)); },
+        name, [&](int spp, uint64_t seed) { return renderGallery({m}, 24, 24, spp, seeded(seed)); },
         sphereCheck(),
         hint + " Open z.png: red tiles are too bright, blue too dark; the unit tests of the same "
                "task say which function is off.");

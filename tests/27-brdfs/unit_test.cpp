@@ -92,9 +92,8 @@ TEST(Unit, Task1_DensitiesIntegrateToOne) {
 TEST(Unit, Task1_LambertianFurnaceIsItsAlbedo) {
     for (double degrees : kAngles) {
         const glm::dvec3 wo = dir(radians(degrees));
-        const double a = albedoByQuadrature([&](const glm::dvec3& wi) {
-            return lambertian(0.8, wi, wo);
-        });
+        const double a =
+            albedoByQuadrature([&](const glm::dvec3& wi) { return lambertian(0.8, wi, wo); });
         EXPECT_NEAR(a, 0.8, 1e-8) << "a Lambertian surface of albedo 0.8 reflects 0.8 of the "
                                      "light from every direction (§27.5.2); at "
                                   << degrees << " degrees it reflects " << a;
@@ -129,8 +128,7 @@ TEST(Unit, Task2_PhongAndBlinnPhongReflectEverythingAtNormalIncidence) {
     for (double n : {0.0, 1.0, 6.0, 50.0, 400.0}) {
         const glm::dvec3 wo(0, 0, 1);
         const double p = albedoByQuadrature([&](const glm::dvec3& wi) { return phong(n, wi, wo); });
-        EXPECT_NEAR(p, 1, 1e-6) << "Phong with n = " << n
-                                << " reflects " << p
+        EXPECT_NEAR(p, 1, 1e-6) << "Phong with n = " << n << " reflects " << p
                                 << " of the light at normal incidence, not all of it: the "
                                    "normalization (n + 2) / (2 pi) is missing or wrong. "
                                 << kPhongHint;
@@ -148,8 +146,8 @@ TEST(Unit, Task2_PhongSamplesFitTheirDensity) {
     const double n = 6;
     const glm::dvec3 wo = dir(radians(40), 0.5);
     expectFits(fitDirections([&](glm::dvec2 u) { return samplePhong(n, wo, u); },
-                             [&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); },
-                             kFitSamples, 200),
+                             [&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); }, kFitSamples,
+                             200),
                "the Phong lobe (n = 6) at 40 degrees",
                "cos(alpha) = u.x^(1 / (n + 1)) about the mirror direction gives the density "
                "(n + 1) / (2 pi) cos^n(alpha): the exponent n + 1, not n, in both (§27.5.5).");
@@ -169,7 +167,8 @@ TEST(Unit, Task2_BlinnPhongSamplesFitTheirDensity) {
 TEST(Unit, Task2_DensitiesIntegrateToOneLessTheMassBelow) {
     const glm::dvec3 wo(0, 0, 1);
     for (double n : {1.0, 6.0, 50.0}) {
-        const double p = hemisphereIntegral([&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); });
+        const double p =
+            hemisphereIntegral([&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); });
         EXPECT_NEAR(p, 1, 1e-6) << "at normal incidence the Phong lobe lies wholly above the "
                                    "surface, so its density must integrate to 1, not "
                                 << p << " (n = " << n << "). " << kPhongHint;
@@ -199,14 +198,12 @@ TEST(Unit, Task2_EnergyConserved) {
             const glm::dvec3 wo = dir(radians(degrees));
             const auto tag = " with n = " + std::to_string(int(n)) + " at " +
                              std::to_string(degrees) + " degrees";
-            expectAtMostOne(
-                furnace([&](const glm::dvec3& wi) { return phong(n, wi, wo); }, kFurnaceSamples,
-                        300 + int(degrees)),
-                "Phong" + tag, kPhongHint);
-            expectAtMostOne(
-                furnace([&](const glm::dvec3& wi) { return blinnPhong(n, wi, wo); },
-                        kFurnaceSamples, 400 + int(degrees)),
-                "Blinn-Phong" + tag, kBlinnHint);
+            expectAtMostOne(furnace([&](const glm::dvec3& wi) { return phong(n, wi, wo); },
+                                    kFurnaceSamples, 300 + int(degrees)),
+                            "Phong" + tag, kPhongHint);
+            expectAtMostOne(furnace([&](const glm::dvec3& wi) { return blinnPhong(n, wi, wo); },
+                                    kFurnaceSamples, 400 + int(degrees)),
+                            "Blinn-Phong" + tag, kBlinnHint);
         }
 }
 
@@ -250,8 +247,8 @@ TEST(Unit, Task3_MatchesTheTangentForms) {
 
 TEST(Unit, Task3_GgxIsNormalized) {
     for (double alpha : {0.1, 0.5, 1.0}) {
-        const double m = hemisphereIntegral(
-            [&](const glm::dvec3& h) { return ggxD(alpha, h) * h.z; });
+        const double m =
+            hemisphereIntegral([&](const glm::dvec3& h) { return ggxD(alpha, h) * h.z; });
         EXPECT_NEAR(m, 1, 1e-6) << "D(h) cos(theta_h) must integrate to 1 over the hemisphere "
                                    "(the microfacets' projected area is the surface's), not "
                                 << m << " (alpha " << alpha << "). " << kGgxHint;
@@ -273,7 +270,8 @@ TEST(Unit, Task3_GgxSamplesFitTheirDensity) {
 TEST(Unit, Task3_DensityIntegratesToOneLessTheMassBelow) {
     const glm::dvec3 wo(0, 0, 1);
     for (double alpha : {0.2, 0.5, 1.0}) {
-        // At normal incidence h past 45 degrees reflects below: P(tan > 1) = alpha^2 / (1 + alpha^2).
+        // At normal incidence h past 45 degrees reflects below: P(tan > 1) = alpha^2 / (1 +
+        // alpha^2).
         const double below = alpha * alpha / (1 + alpha * alpha);
         const double m =
             hemisphereIntegral([&](const glm::dvec3& wi) { return ggxPdf(alpha, wo, wi); });
@@ -339,10 +337,11 @@ TEST(Unit, Task4_NormalIncidenceAlbedo) {
             albedoByQuadrature([&](const glm::dvec3& wi) { return orenNayar(1, sigma, wi, wo); });
         // At normal incidence s = 0 for every wi, so f = A and the albedo is pi A.
         const double expect = kPi / (kPi + (kPi / 2 - 2.0 / 3) * sigma);
-        EXPECT_NEAR(a, expect, 1e-8) << "sigma " << sigma << ": at normal incidence s = 0, so the "
-                                        "albedo is pi A = "
-                                     << expect << ", not " << a
-                                     << ". A and B swapped? " << kOrenNayarHint;
+        EXPECT_NEAR(a, expect, 1e-8)
+            << "sigma " << sigma
+            << ": at normal incidence s = 0, so the "
+               "albedo is pi A = "
+            << expect << ", not " << a << ". A and B swapped? " << kOrenNayarHint;
     }
 }
 

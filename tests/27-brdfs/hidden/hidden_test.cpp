@@ -22,12 +22,12 @@ TEST(Hidden, Task2_OtherLobes) {
     const double n = 2 / (0.3 * 0.3) - 2;
     const glm::dvec3 wo = dir(radians(70), 2.2);
     expectFits(fitDirections([&](glm::dvec2 u) { return samplePhong(n, wo, u); },
-                             [&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); }, 80000,
-                             9002, 24, 48),
+                             [&](const glm::dvec3& wi) { return phongPdf(n, wo, wi); }, 80000, 9002,
+                             24, 48),
                "Phong (n = 20.2) at 70 degrees", "the exponent n + 1 in both (§27.5.5).");
     expectFits(fitDirections([&](glm::dvec2 u) { return sampleBlinnPhong(n, wo, u); },
-                             [&](const glm::dvec3& wi) { return blinnPhongPdf(n, wo, wi); },
-                             80000, 9003, 24, 48),
+                             [&](const glm::dvec3& wi) { return blinnPhongPdf(n, wo, wi); }, 80000,
+                             9003, 24, 48),
                "Blinn-Phong (n = 20.2) at 70 degrees", "1 / (4 wo . h) (§27.5.5).");
     const double b = albedoByQuadrature(
         [&](const glm::dvec3& wi) { return blinnPhong(13, wi, glm::dvec3(0, 0, 1)); });
@@ -42,8 +42,7 @@ TEST(Hidden, Task3_OtherRoughness) {
                              [&](const glm::dvec3& wi) { return ggxPdf(alpha, wo, wi); }, 80000,
                              9004, 24, 48),
                "GGX (alpha 0.3) at 70 degrees", "1 / (4 wo . h) (§27.5.5, §27.8.3).");
-    const double m =
-        hemisphereIntegral([&](const glm::dvec3& h) { return ggxD(0.07, h) * h.z; });
+    const double m = hemisphereIntegral([&](const glm::dvec3& h) { return ggxD(0.07, h) * h.z; });
     EXPECT_NEAR(m, 1, 1e-6) << "D cos integrates to 1 for alpha 0.07 too (§27.8.3)";
 }
 
@@ -53,10 +52,9 @@ TEST(Hidden, Task4_OtherSigma) {
             [&](const glm::dvec3& wi) { return orenNayar(1, sigma, wi, glm::dvec3(0, 0, 1)); });
         EXPECT_NEAR(a, kPi / (kPi + (kPi / 2 - 2.0 / 3) * sigma), 1e-8) << "pi A (§27.8.4)";
         const glm::dvec3 wo = dir(radians(88), 0.4);
-        expectAtMostOne(
-            furnace([&](const glm::dvec3& wi) { return orenNayar(1, sigma, wi, wo); }, 1 << 16,
-                    9005),
-            "Oren-Nayar at 88 degrees", "Fujii's A and B (§27.8.4).");
+        expectAtMostOne(furnace([&](const glm::dvec3& wi) { return orenNayar(1, sigma, wi, wo); },
+                                1 << 16, 9005),
+                        "Oren-Nayar at 88 degrees", "Fujii's A and B (§27.8.4).");
     }
 }
 
