@@ -4,7 +4,8 @@
 // the error of the albedo's estimate falls with time when the directions come from the model's
 // own importance sampling, from the cosine density or uniformly.
 //
-//   tools/labs run 27-brdfs                        out/27-brdfs/gallery.png
+//   tools/labs run 27-brdfs                        out/27-brdfs/gallery.png (gallery-written.png
+//                                                  with the written models' spheres, before)
 //   tools/labs run 27-brdfs -- --roughness 0.1     shinier (every model at once)
 //   tools/labs run 27-brdfs -- --study             also study.csv and study.png
 #include "cg/cli.h"
@@ -89,6 +90,23 @@ const std::vector<Strategy>& strategies() {
          [](const Material&, const glm::dvec3&, const glm::dvec3& wi) { return uniformPdf(wi); }},
     };
     return all;
+}
+
+// The tasks a model's sphere needs: its BRDF and its sampling (Oren-Nayar samples Task 27.1's
+// cosine density).
+std::vector<std::string> modelTasks(Model model) {
+    switch (model) {
+    case Model::Lambertian:
+        return {"27.1"};
+    case Model::Phong:
+    case Model::BlinnPhong:
+        return {"27.2"};
+    case Model::CookTorrance:
+        return {"27.3"};
+    case Model::OrenNayar:
+        return {"27.4", "27.1"};
+    }
+    return {};
 }
 
 Material white(Model model, double roughness) {
@@ -211,17 +229,30 @@ int main(int argc, char** argv) {
                 "--width: at least 8 pixels (the gallery is width / 4 high), not " +
                 std::to_string(flags.width));
         cg::TaskSurvey tasks = surveyBrdfTasks();
-        // The spheres whose models are written; the picture waits for all five.
+        // The spheres whose models are written: all five in gallery.png, or those there are in
+        // gallery-written.png while some task is left.
+        std::vector<Material> written;
+        std::vector<std::string> missing;
+        for (const Material& m : galleryMaterials(roughness)) {
+            const std::vector<std::string> needs = modelTasks(m.model);
+            if (tasks.written(needs))
+                written.push_back(m);
+            else
+                missing.insert(missing.end(), needs.begin(), needs.end());
+        }
+        const std::string name = missing.empty() ? "gallery.png" : "gallery-written.png";
+        if (!missing.empty()) tasks.skip("gallery.png", missing);
         std::optional<cg::Image> gallery;
-        tasks.attempt("gallery.png", [&] {
-            gallery = renderGallery(galleryMaterials(roughness), flags.width, flags.width / 4,
-                                    flags.spp, flags.seed, flags.quiet)
-                          .mean;
-        });
+        if (!written.empty())
+            tasks.attempt(name, [&] {
+                gallery = renderGallery(written, flags.width, flags.width / 4, flags.spp,
+                                        flags.seed, flags.quiet)
+                              .mean;
+            });
         const fs::path out(flags.out);
         if (gallery) {
-            cg::saveImage(*gallery, (out / "gallery.png").string());
-            std::printf("wrote %s\n", (out / "gallery.png").c_str());
+            cg::saveImage(*gallery, (out / name).string());
+            std::printf("wrote %s\n", (out / name).c_str());
         }
         printAlbedos(roughness, flags.seed, tasks);
         if (flags.study)
