@@ -255,6 +255,19 @@ TEST(Unit, Task3_GgxIsNormalized) {
     }
 }
 
+// The roughest metal in closed form: at alpha = 1, D = 1 / pi everywhere, and at normal
+// incidence G1(wo) = 1, G1(wi) = 2 c / (1 + c) and the albedo is the integral of c / (1 + c)
+// over c in [0, 1], 1 - ln 2.
+TEST(Unit, Task3_RoughestMetalAtNormalIncidence) {
+    const glm::dvec3 wo(0, 0, 1);
+    const double a =
+        albedoByQuadrature([&](const glm::dvec3& wi) { return cookTorrance(1, 1, wi, wo); });
+    EXPECT_NEAR(a, 1 - std::log(2.0), 1e-6)
+        << "Cook-Torrance with alpha = 1 and f0 = 1 must reflect 1 - ln 2 = 0.3069 at normal "
+           "incidence, not "
+        << a << ": check the 4 cos_i cos_o in the denominator and G1's square root. " << kGgxHint;
+}
+
 TEST(Unit, Task3_GgxSamplesFitTheirDensity) {
     const double alpha = 0.5;
     const glm::dvec3 wo = dir(radians(40), 0.5);
