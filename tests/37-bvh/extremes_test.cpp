@@ -8,15 +8,6 @@ using namespace bvhtest;
 
 namespace {
 
-Ray rayFrom(glm::vec3 o, glm::vec3 d, float tMin = 0, float tMax = kInfinity) {
-    Ray r;
-    r.origin = o;
-    r.direction = d;
-    r.tMin = tMin;
-    r.tMax = tMax;
-    return r;
-}
-
 // Every structure but the list, each against the brute force.
 void expectAllAgree(const Triangles& t, const std::vector<Ray>& rays, const std::string& what,
                     std::initializer_list<Structure> which = {Structure::Grid, Structure::Bvh,

@@ -24,6 +24,16 @@ namespace bvhtest {
 
 using namespace accel;
 
+// A ray from o along d, hits counted for tMin < t < tMax.
+inline Ray rayFrom(glm::vec3 o, glm::vec3 d, float tMin = 0, float tMax = kInfinity) {
+    Ray r;
+    r.origin = o;
+    r.direction = d;
+    r.tMin = tMin;
+    r.tMax = tMax;
+    return r;
+}
+
 // ---- Embree ------------------------------------------------------------------------------------
 
 class Embree {

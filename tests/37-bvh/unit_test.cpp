@@ -6,15 +6,6 @@ using namespace bvhtest;
 
 namespace {
 
-Ray rayFrom(glm::vec3 o, glm::vec3 d, float tMin = 0, float tMax = kInfinity) {
-    Ray r;
-    r.origin = o;
-    r.direction = d;
-    r.tMin = tMin;
-    r.tMax = tMax;
-    return r;
-}
-
 const Triangle kUnit = {{0, 0, 2}, {1, 0, 2}, {0, 1, 2}};
 
 } // namespace
