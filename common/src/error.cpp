@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace cg {
 
@@ -27,6 +28,14 @@ double finiteNumber(const std::string& word, const std::string& file, int line,
     const std::string why = numberProblem(word, value, unit, what);
     if (!why.empty()) throw InputError(file, line, why);
     return value;
+}
+
+std::vector<std::string> lineWords(const std::string& line) {
+    std::istringstream in(line.substr(0, line.find('#')));
+    std::vector<std::string> w;
+    for (std::string s; in >> s;)
+        w.push_back(s);
+    return w;
 }
 
 } // namespace cg

@@ -14,15 +14,6 @@ namespace cg {
 
 namespace {
 
-// The words of a line before its comment, split at blanks.
-std::vector<std::string> words(const std::string& line) {
-    std::istringstream in(line.substr(0, line.find('#')));
-    std::vector<std::string> w;
-    for (std::string s; in >> s;)
-        w.push_back(s);
-    return w;
-}
-
 // One number, all of the word, finite; what went wrong otherwise.
 bool number(const std::string& word, double& value, std::string& why) {
     why = numberProblem(word, value, "mm");
@@ -37,7 +28,7 @@ std::vector<glm::dvec2> parsePoints(const std::string& text, const std::string& 
     int lineNumber = 0;
     for (std::string line; std::getline(in, line);) {
         ++lineNumber;
-        const std::vector<std::string> w = words(line);
+        const std::vector<std::string> w = lineWords(line);
         if (w.empty()) continue;
         if (w.size() != 2)
             throw InputError(name, lineNumber,

@@ -22,14 +22,6 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-std::vector<std::string> words(const std::string& line) {
-    std::istringstream in(line.substr(0, line.find('#')));
-    std::vector<std::string> w;
-    for (std::string s; in >> s;)
-        w.push_back(s);
-    return w;
-}
-
 // Reads the numbers of one line, after its kind, through cg::finiteNumber.
 struct LineReader {
     const std::vector<std::string>& w;
@@ -67,7 +59,7 @@ std::vector<PointLight> parseLights(const std::string& text, const std::string& 
     int line = 0;
     for (std::string s; std::getline(in, s);) {
         ++line;
-        const std::vector<std::string> w = words(s);
+        const std::vector<std::string> w = cg::lineWords(s);
         if (w.empty()) continue;
         const std::string& kind = w[0];
         const std::size_t want = kind == "omni"          ? 6

@@ -52,14 +52,6 @@ constexpr int kMaxWindow = 4096;     // pixels a side
 constexpr double kMaxCoordinate = 1e6; // pixels or mm: far outside any window, still exact
 constexpr std::size_t kMaxEvents = 1000000;
 
-std::vector<std::string> words(const std::string& line) {
-    std::istringstream in(line.substr(0, line.find('#')));
-    std::vector<std::string> w;
-    for (std::string s; in >> s;)
-        w.push_back(s);
-    return w;
-}
-
 struct LineReader {
     const std::string& name;
     int line;
@@ -86,7 +78,7 @@ Script parseScript(const std::string& text, const std::string& name) {
     int lineNumber = 0;
     for (std::string line; std::getline(in, line);) {
         ++lineNumber;
-        const std::vector<std::string> w = words(line);
+        const std::vector<std::string> w = cg::lineWords(line);
         if (w.empty()) continue;
         const LineReader r{name, lineNumber};
         const std::string& verb = w[0];

@@ -9,18 +9,6 @@
 
 namespace gpu {
 
-namespace {
-
-std::vector<std::string> words(const std::string& line) {
-    std::istringstream in(line.substr(0, line.find('#')));
-    std::vector<std::string> w;
-    for (std::string s; in >> s;)
-        w.push_back(s);
-    return w;
-}
-
-} // namespace
-
 FixedPoint toFixedPoint(double x, double y) {
     return {std::llround(x * double(kSubpixelOne)), std::llround(y * double(kSubpixelOne))};
 }
@@ -32,7 +20,7 @@ Scene parseScene(const std::string& text, const std::string& name) {
     bool sized = false;
     for (std::string line; std::getline(in, line);) {
         ++lineNumber;
-        const std::vector<std::string> w = words(line);
+        const std::vector<std::string> w = cg::lineWords(line);
         if (w.empty()) continue;
         const std::string& key = w[0];
         auto expect = [&](size_t count, const std::string& form) {

@@ -2,6 +2,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cg {
 
@@ -34,5 +35,9 @@ std::string numberProblem(const std::string& word, double& value, const std::str
 // The same, thrown as InputError(file, line, reason).
 double finiteNumber(const std::string& word, const std::string& file, int line,
                     const std::string& unit = "", const std::string& what = "");
+
+// The words of one line of a text file before its comment ('#' to the end), split at blanks:
+// what every line-based reader of the kit parses.
+std::vector<std::string> lineWords(const std::string& line);
 
 } // namespace cg
