@@ -351,4 +351,14 @@ void CsvTable::save(const std::string& path) const {
     }
 }
 
+void saveStudy(const std::filesystem::path& dir, const CsvTable& table,
+               std::initializer_list<StudyPlot> plots) {
+    table.save((dir / "study.csv").string());
+    for (const StudyPlot& p : plots)
+        p.plot.savePng((dir / p.file).string());
+    std::printf("wrote %s\n", (dir / "study.csv").c_str());
+    for (const StudyPlot& p : plots)
+        std::printf("wrote %s\n", (dir / p.file).c_str());
+}
+
 } // namespace cg

@@ -97,9 +97,7 @@ void runStudy(const std::vector<Point>& points, bool closed, const fs::path& out
     plot.add("corner-cut polygon", counts, distances);
     plot.add("4x nearer per step: (n / points)^2", counts, reference, true);
     plot.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 } // namespace

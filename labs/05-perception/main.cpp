@@ -169,11 +169,7 @@ void runStudy(const fs::path& out, double whiteCdM2, double jnd, bool quiet) {
     plot.add("just noticeable", {4, 16}, {jnd, jnd}, true);
     plot.setLegendCorner(cg::Corner::TopRight);
     time.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    time.savePng((out / "study_time.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_time.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}, {"study_time.png", time}});
 }
 
 } // namespace

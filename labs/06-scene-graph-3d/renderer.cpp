@@ -178,11 +178,7 @@ void runStudy(const std::string& out, bool quiet) {
     tess.add("predicted: 2/3 of the chords' sag", triangles, predicted, true);
     tess.setLegendCorner(cg::Corner::TopRight);
     const std::filesystem::path dir(out);
-    csv.save((dir / "study.csv").string());
-    plot.savePng((dir / "study.png").string(), 800, 560);
-    tess.savePng((dir / "study_triangles.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (dir / "study.csv").c_str(),
-                (dir / "study.png").c_str(), (dir / "study_triangles.png").c_str());
+    cg::saveStudy(dir, csv, {{"study.png", plot}, {"study_triangles.png", tess}});
 }
 
 } // namespace scene3d

@@ -160,9 +160,7 @@ void runStudy(const std::filesystem::path& out) {
     plot.add("half a step of 8 bits, 1/510", {1, double(kMaxLayers)}, {1 / 510.0, 1 / 510.0}, true)
         .colour = glm::vec3(0.5f);
     plot.setLegendCorner(cg::Corner::BottomRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 } // namespace comp

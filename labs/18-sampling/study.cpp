@@ -60,11 +60,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
     width.setLegendCorner(cg::Corner::BottomLeft);
     width.setYDecades({-8, 1}); // room above point sampling's line at 1
     time.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    width.savePng((out / "study.png").string(), 800, 560);
-    time.savePng((out / "study_time.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_time.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", width}, {"study_time.png", time}});
 }
 
 } // namespace sampling

@@ -97,11 +97,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
         }
     shrinkPlot.setLegendCorner(cg::Corner::BottomLeft);
     enlargePlot.setLegendCorner(cg::Corner::BottomLeft);
-    csv.save((out / "study.csv").string());
-    shrinkPlot.savePng((out / "study.png").string(), 800, 560);
-    enlargePlot.savePng((out / "study_enlarge.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_enlarge.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", shrinkPlot}, {"study_enlarge.png", enlargePlot}});
 }
 
 } // namespace resample

@@ -51,9 +51,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
     }
     plot.add("trilinear, footprint x1/2 to x4", tx, ty);
     plot.setLegendCorner(cg::Corner::BottomLeft);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 } // namespace texturing

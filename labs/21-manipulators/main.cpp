@@ -154,9 +154,7 @@ void runStudy(const fs::path& out, bool quiet) {
                  xs, arcball[share], true);
     plot.setYDecades({-16, 12}); // room above the trackball's lines for the legend
     plot.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 // ---------------------------------------------------------------- the window

@@ -223,11 +223,7 @@ void runStudy(const fs::path& out, bool quiet) {
     for (const char* name : {"de Casteljau", "Bernstein", "Horner"})
         time.add(name, xs, nanoseconds[name]);
     time.setLegendCorner(cg::Corner::TopLeft);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    time.savePng((out / "study_time.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_time.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}, {"study_time.png", time}});
 }
 
 } // namespace

@@ -113,11 +113,7 @@ void runStudy(const ControlMesh& control, const std::string& name, const fs::pat
                         "triangles", "largest vertex distance to the limit / box diagonal");
     size.add("levels 1, 2, ... (left to right)", triangles, distance);
     size.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    size.savePng((out / "study_triangles.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_triangles.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}, {"study_triangles.png", size}});
 }
 
 } // namespace

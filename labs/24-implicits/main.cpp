@@ -105,9 +105,7 @@ void meshStudy(const fs::path& out, bool quiet) {
     plot.add("area", times, areaErrors);
     plot.add("volume", times, volumeErrors);
     plot.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 // Sphere tracing one blob (radius 1, weight 1, threshold 1/2: a sphere of radius

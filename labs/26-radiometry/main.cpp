@@ -140,9 +140,7 @@ void runStudy(const fs::path& out, uint64_t seed) {
     }
     plot.setYDecades({-4, 1}); // room below the lines for the legend
     plot.setLegendCorner(cg::Corner::BottomLeft);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 } // namespace

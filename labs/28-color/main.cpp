@@ -202,11 +202,7 @@ void runStudy(const fs::path& out, const cg::Spectrum& file, bool quiet) {
                         "mean Delta E*ab");
     time.add("5 steps: 1, 5, 10, 20, 40 nm", micros, means);
     time.setLegendCorner(cg::Corner::TopRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    time.savePng((out / "study_time.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_time.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}, {"study_time.png", time}});
 }
 
 } // namespace

@@ -188,9 +188,7 @@ void runStudy(const fs::path& out, uint64_t seed) {
         guide.push_back(0.5 / std::sqrt(n));
     plot.add("slope -1/2", ns, guide, true).colour = glm::vec3(0.5f);
     plot.setLegendCorner(cg::Corner::BottomLeft);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\n", (out / "study.csv").c_str(), (out / "study.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
 } // namespace

@@ -189,13 +189,10 @@ void runStudy(const fs::path& out, bool quiet) {
     energyPlot.setLegendCorner(cg::Corner::BottomRight);
     time.setLegendCorner(cg::Corner::TopRight);
     position.setLegendCorner(cg::Corner::BottomRight);
-    csv.save((out / "study.csv").string());
-    energyPlot.savePng((out / "study.png").string(), 800, 560);
-    time.savePng((out / "study_time.png").string(), 800, 560);
-    position.savePng((out / "study_position.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_time.png").c_str(),
-                (out / "study_position.png").c_str());
+    cg::saveStudy(out, csv,
+                  {{"study.png", energyPlot},
+                   {"study_time.png", time},
+                   {"study_position.png", position}});
 }
 
 } // namespace

@@ -251,3 +251,29 @@ TEST(Csv, AnUnwritablePathIsAnInputError) {
     EXPECT_THROW(t.save((dir / "study.csv").string()), cg::InputError);
     fs::remove(dir);
 }
+
+// ---------------------------------------------------------------- a study's files
+
+// The table and every plot land in the folder under their names, and each is announced once.
+TEST(Study, SavesTheTableAndEachPlotAndSaysWhere) {
+    const fs::path dir = fs::path(cg::testing::artifactDir()) / "study";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    cg::CsvTable t({"x", "y"});
+    t.addRow({"1", "2"});
+    cg::LogLogPlot error("e", "x", "y"), time("t", "x", "y");
+    error.add("a", {1, 10}, {1, 0.1});
+    time.add("a", {1, 10}, {1, 10});
+    ::testing::internal::CaptureStdout();
+    cg::saveStudy(dir, t, {{"study.png", error}, {"study_time.png", time}});
+    const std::string said = ::testing::internal::GetCapturedStdout();
+    EXPECT_EQ(readFile(dir / "study.csv"), "x,y\n1,2\n");
+    for (const char* name : {"study.png", "study_time.png"}) {
+        const cg::Image back = cg::loadImage((dir / name).string());
+        EXPECT_EQ(back.width, 800) << name;
+        EXPECT_EQ(back.height, 560) << name;
+    }
+    EXPECT_EQ(said, "wrote " + (dir / "study.csv").string() + "\nwrote " +
+                        (dir / "study.png").string() + "\nwrote " +
+                        (dir / "study_time.png").string() + "\n");
+}

@@ -3,8 +3,10 @@
 // to an Image or a PNG. The numbers behind a plot go to a CSV file beside it.
 #pragma once
 #include "cg/image.h"
+#include <filesystem>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,5 +88,17 @@ private:
     std::vector<std::string> columns_;
     std::vector<std::vector<std::string>> rows_;
 };
+
+// One plot of a study and the file name it is saved under in the study's folder.
+struct StudyPlot {
+    std::string file; // "study.png", "study_time.png", ...
+    const LogLogPlot& plot;
+};
+
+// The end of every lab's --study: the table as dir/study.csv, then each plot as dir/file at
+// 800 x 560, then one line "wrote PATH" per file on stdout. Throws cg::InputError as
+// CsvTable::save and LogLogPlot::savePng do.
+void saveStudy(const std::filesystem::path& dir, const CsvTable& table,
+               std::initializer_list<StudyPlot> plots);
 
 } // namespace cg
