@@ -406,6 +406,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/28-color)
         GIVEN   spectrum_file.cpp
         LIBS    cg_spectrum
         TEST_LIBS PkgConfig::LCMS2
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST chromaticity.png --size 120
         PICTURE chromaticity.png)
 endif()
 

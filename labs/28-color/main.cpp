@@ -1,18 +1,21 @@
 // Lab 28-color driver (given): the chromaticity diagram with sRGB's gamut and a reflectance's
 // colour on it, the ramps between pairs of colours in four spaces, and that reflectance's
 // colour in numbers under D65 and A, all through your functions. With --study it measures how
-// the colour of spectra changes with the spectral step (5 to 40 nm) against a 1 nm reference.
+// the colour of spectra changes with the spectral step (5 to 40 nm) against a 1 nm reference;
+// with --window it shows the diagram live, the ring moving as sliders shape a reflectance.
 //
 // clang-format off
 //   tools/labs run 28-color                       out/28-color/chromaticity.png and ramps_*.png
 //   tools/labs run 28-color -- --spectrum labs/28-color/data/leaf.txt
 //   tools/labs run 28-color -- --size 400         a larger diagram
+//   tools/labs run 28-color -- --window           the diagram live: a band of reflectance
 //   tools/labs run 28-color -- --study            also study.csv, study.png, study_time.png
 // clang-format on
 //
 // Reflectance files: one sample a line, "nm reflectance", even steps, '#' starts a comment.
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/spectrum.h"
@@ -26,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <imgui.h>
 #include <string>
 #include <vector>
 
@@ -94,6 +98,68 @@ void printScreenColour(const cg::Spectrum& reflectance, bool quiet) {
                 int(std::lround(255 * srgbEncode(shown.r))),
                 int(std::lround(255 * srgbEncode(shown.g))),
                 int(std::lround(255 * srgbEncode(shown.b))), lab.L, lab.a, lab.b);
+}
+
+// ---------------------------------------------------------------- the window
+
+// The reflectance the diagram marks: the file's, or a band the window's sliders shape (a
+// Gaussian bump over a floor), seen under D65 or A.
+struct Marked {
+    int source = 0;       // 0: the file's reflectance; 1: the band
+    int illuminant = 0;   // 0: D65; 1: A
+    float centreNm = 550; // the band's peak
+    float widthNm = 40;   // its standard deviation
+    float floor = 0.05f, peak = 0.8f;
+};
+
+cg::Spectrum bandReflectance(const Marked& m) {
+    const cg::WavelengthGrid g = kPrintGrid;
+    std::vector<double> v(g.count);
+    for (std::size_t i = 0; i < g.count; ++i) {
+        const double z = (g.nm(i) - m.centreNm) / m.widthNm;
+        v[i] = m.floor + (m.peak - m.floor) * std::exp(-0.5 * z * z);
+    }
+    return cg::Spectrum(g, v);
+}
+
+// The ring's place, or none for a black reflectance (no chromaticity: x and y are 0 / 0).
+std::vector<Chromaticity> markOf(const Marked& m, const cg::Spectrum& file) {
+    const cg::Spectrum reflectance = m.source == 0 ? file : bandReflectance(m);
+    const cg::Spectrum light = m.illuminant == 1 ? cg::cieA(kPrintGrid) : cg::cieD65();
+    const XYZ c = objectXYZ(reflectance, light, cg::cie1931(kPrintGrid));
+    if (!(c.x + c.y + c.z > 0)) return {};
+    return {chromaticity(c)};
+}
+
+// The diagram, made again whenever a slider moves; chromaticity.png is then written with the
+// window's last settings.
+void runWindow(Marked& m, const cg::Spectrum& file, int size, cg::TaskSurvey& tasks) {
+    if (!tasks.written({"28.1", "28.2", "28.3", "28.5"})) {
+        tasks.skip("the window", {"28.1", "28.2", "28.3", "28.5"});
+        return;
+    }
+    cg::runExplorer(
+        "28-color: a reflectance's chromaticity, live",
+        [&] { return chromaticityDiagram(size, markOf(m, file)); },
+        [&] {
+            bool changed = ImGui::RadioButton("the file's reflectance", &m.source, 0);
+            ImGui::SameLine();
+            changed |= ImGui::RadioButton("a band", &m.source, 1);
+            changed |= ImGui::RadioButton("under D65", &m.illuminant, 0);
+            ImGui::SameLine();
+            changed |= ImGui::RadioButton("under A", &m.illuminant, 1);
+            if (m.source == 1) {
+                ImGui::SetNextItemWidth(200);
+                changed |= ImGui::SliderFloat("peak at (nm)", &m.centreNm, 380, 720, "%.0f");
+                ImGui::SetNextItemWidth(200);
+                changed |= ImGui::SliderFloat("width (nm)", &m.widthNm, 2, 200, "%.0f");
+                ImGui::SetNextItemWidth(200);
+                changed |= ImGui::SliderFloat("floor", &m.floor, 0, 1);
+                ImGui::SetNextItemWidth(200);
+                changed |= ImGui::SliderFloat("peak", &m.peak, 0, 1);
+            }
+            return changed;
+        });
 }
 
 // ---------------------------------------------------------------- the study
@@ -212,7 +278,7 @@ int main(int argc, char** argv) {
                  "chapter 28)",
                  "28-color");
     cg::CommonFlags flags;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kStudy | cg::kQuiet);
+    cg::addCommonFlags(app, flags, cg::kOut | cg::kWindow | cg::kStudy | cg::kQuiet);
     std::string spectrumFile = std::string(CG_LAB_DATA_DIR) + "/tomato.txt";
     int size = kDiagramWidth;
     app.add_option("--spectrum", spectrumFile,
@@ -226,11 +292,11 @@ int main(int argc, char** argv) {
         const fs::path out(flags.out);
         fs::create_directories(out);
 
+        Marked marked;
+        if (flags.window) runWindow(marked, reflectance, size, tasks); // its last settings stay
         tasks.attempt("chromaticity.png", [&] {
             std::vector<Chromaticity> marks;
-            if (tasks.written({"28.1"}))
-                marks.push_back(
-                    chromaticity(objectXYZ(reflectance, cg::cieD65(), cg::cie1931(kPrintGrid))));
+            if (tasks.written({"28.1"})) marks = markOf(marked, reflectance);
             const cg::Image diagram = chromaticityDiagram(size, marks);
             cg::saveImage(diagram, (out / "chromaticity.png").string());
             if (!flags.quiet) std::printf("wrote %s\n", (out / "chromaticity.png").c_str());
