@@ -115,6 +115,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/01-first-light)
         GIVEN   table.cpp
         LIBS    cg_spectrum cg_eyeray
         TEST_LIBS PkgConfig::LCMS2
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST physical.png --width 64 --height 48
         PICTURE physical.png)
 endif()
 

@@ -3,14 +3,17 @@
 // lamp's lumens and the photons per second at one pixel of a stated camera (§1.5.1), and writes
 // physical.png (inverse-square and cosine laws) beside conventional.png (the linear falloff).
 // With --study it measures 8-bit encoding error in the dark tones (linear against sRGB codes)
-// and the error of a finite lamp's irradiance against the samples per point.
+// and the error of a finite lamp's irradiance against the samples per point. With --window it
+// shows either picture live, the lamp's height and the table's albedo on sliders.
 //
 // clang-format off
 //   tools/labs run 01-first-light                          out/01-first-light/physical.png, ...
 //   tools/labs run 01-first-light -- --lamp-height 0.2     the lamp closer to the table
 //   tools/labs run 01-first-light -- --study               also study.csv, study.png, ...
+//   tools/labs run 01-first-light -- --window              the pictures live, on sliders
 // clang-format on
 #include "cg/cli.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/task_survey.h"
@@ -22,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <imgui.h>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -171,6 +175,45 @@ void runStudy(const fs::path& out, const TableScene& scene, bool quiet) {
             std::printf("wrote %s\n", (out / f).c_str());
 }
 
+// The window: the physical or the conventional picture, whichever is written, made again as the
+// sliders move the lamp and change the table's albedo. The lamp's power divides out (both
+// pictures are scaled to the white under the lamp), so it has no slider.
+void runWindow(TableScene& scene, int width, int height, cg::TaskSurvey& tasks) {
+    const bool physical = tasks.written({"01.1", "01.2"}), conventional = tasks.written({"01.4"});
+    if (!physical && !conventional) {
+        tasks.skip("the window", {"01.1", "01.2", "01.4"});
+        return;
+    }
+    int shown = physical ? 0 : 1;
+    float heightM = float(scene.lampHeightM), albedo = float(scene.albedo);
+    cg::runExplorer(
+        "01-first-light: the lamp over the table, live",
+        [&] {
+            return shown == 0 ? renderPhysical(scene, width, height)
+                              : renderConventional(scene, width, height);
+        },
+        [&] {
+            bool changed = false;
+            if (physical && conventional) {
+                changed |= ImGui::RadioButton("physical", &shown, 0);
+                ImGui::SameLine();
+                changed |= ImGui::RadioButton("conventional", &shown, 1);
+            }
+            ImGui::SetNextItemWidth(200);
+            if (ImGui::SliderFloat("lamp height (m)", &heightM, 0.05f, 5.0f, "%.2f",
+                                   ImGuiSliderFlags_Logarithmic)) {
+                scene.lampHeightM = heightM;
+                changed = true;
+            }
+            ImGui::SetNextItemWidth(200);
+            if (ImGui::SliderFloat("albedo", &albedo, 0.0f, 1.0f)) {
+                scene.albedo = albedo;
+                changed = true;
+            }
+            return changed;
+        });
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -179,7 +222,8 @@ int main(int argc, char** argv) {
     cg::CommonFlags flags;
     flags.width = 160;
     flags.height = 120;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kHeight | cg::kStudy | cg::kQuiet);
+    cg::addCommonFlags(app, flags,
+                       cg::kOut | cg::kWidth | cg::kHeight | cg::kWindow | cg::kStudy | cg::kQuiet);
     TableScene scene;
     app.add_option("--lamp-height", scene.lampHeightM, "Lamp height above the table, m")
         ->check(CLI::Range(0.0, 100.0));
@@ -192,6 +236,7 @@ int main(int argc, char** argv) {
         cg::TaskSurvey tasks = surveyTasks();
         const fs::path out(flags.out);
         fs::create_directories(out);
+        if (flags.window) runWindow(scene, flags.width, flags.height, tasks); // settings stay
         tasks.attempt("physical.png", [&] {
             const cg::Image image = renderPhysical(scene, flags.width, flags.height);
             cg::saveImage(image, (out / "physical.png").string());
