@@ -382,6 +382,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/26-radiometry)
         HEADER  radiometry.h
         STUDENT radiometry.cpp
         TEST_LIBS Boost::headers
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST irradiance.png --width 32 --spp 4
         PICTURE irradiance.png)
 endif()
 

@@ -1,14 +1,17 @@
 // Lab 26-radiometry driver (given): prints your solid angles, irradiances and reflectances
 // beside the exact values, draws the irradiance over the receiving plane (your closed form and
 // your Monte Carlo estimate side by side) and the Fresnel curves against Schlick's, and with
-// --study measures how the error of the two estimators of Task 26.3 falls with the samples.
+// --study measures how the error of the two estimators of Task 26.3 falls with the samples;
+// --window shows the irradiance live, the light's size and height and the samples on sliders.
 //
 //   tools/labs run 26-radiometry                          out/26-radiometry/irradiance.png,
 //                                                         fresnel.png
 //   tools/labs run 26-radiometry -- --light-radius 2      a larger light (m)
 //   tools/labs run 26-radiometry -- --study               also study.csv and study.png
+//   tools/labs run 26-radiometry -- --window              the irradiance live, on sliders
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/task_survey.h"
@@ -20,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <imgui.h>
 #include <optional>
 #include <string>
 #include <vector>
@@ -143,6 +147,45 @@ void runStudy(const fs::path& out, uint64_t seed) {
     cg::saveStudy(out, csv, {{"study.png", plot}});
 }
 
+// The irradiance picture of the driver (both halves once Task 26.3 is written, the closed form
+// alone before), made again as the sliders change the light and the samples per pixel.
+void runWindow(DiskLight& light, int width, int& spp, uint64_t seed, cg::TaskSurvey& tasks) {
+    if (!tasks.written({"26.2"})) {
+        tasks.skip("the window", {"26.2"});
+        return;
+    }
+    const bool estimate = tasks.written({"26.3"});
+    float radiusM = float(light.radiusM), heightM = float(light.heightM);
+    cg::runExplorer(
+        "26-radiometry: a disk light's irradiance, live",
+        [&] {
+            const cg::Image closedForm = analyticIrradianceMap(light, width);
+            if (!estimate) return closedForm;
+            return sideBySide(closedForm, monteCarloIrradianceMap(light, width, spp, seed).mean);
+        },
+        [&] {
+            bool changed = false;
+            ImGui::SetNextItemWidth(200);
+            if (ImGui::SliderFloat("light radius (m)", &radiusM, 0.01f, 10.0f, "%.3g",
+                                   ImGuiSliderFlags_Logarithmic)) {
+                light.radiusM = radiusM;
+                changed = true;
+            }
+            ImGui::SetNextItemWidth(200);
+            if (ImGui::SliderFloat("light height (m)", &heightM, 0.01f, 10.0f, "%.3g",
+                                   ImGuiSliderFlags_Logarithmic)) {
+                light.heightM = heightM;
+                changed = true;
+            }
+            if (estimate) {
+                ImGui::SetNextItemWidth(200);
+                changed |= ImGui::SliderInt("samples per pixel", &spp, 1, 1024, "%d",
+                                            ImGuiSliderFlags_Logarithmic);
+            }
+            return changed;
+        });
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -150,8 +193,9 @@ int main(int argc, char** argv) {
     cg::CommonFlags flags;
     flags.width = 96;
     flags.spp = 64;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kSpp | cg::kSeed | cg::kStudy |
-                                       cg::kQuiet);
+    cg::addCommonFlags(app, flags,
+                       cg::kOut | cg::kWidth | cg::kSpp | cg::kSeed | cg::kWindow | cg::kStudy |
+                           cg::kQuiet);
     // CLI::Range would print its bounds as 0.000000: say them as they are.
     const CLI::Validator lengthM(
         [](std::string& text) -> std::string {
@@ -175,6 +219,7 @@ int main(int argc, char** argv) {
 
     return cg::runMain(app, argc, argv, [&] {
         cg::TaskSurvey tasks = surveyRadiometryTasks();
+        if (flags.window) runWindow(light, flags.width, flags.spp, flags.seed, tasks); // they stay
         // Make every picture before writing any.
         std::optional<cg::Image> analytic, irradiance;
         std::optional<cg::Canvas> curves;
