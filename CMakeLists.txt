@@ -437,6 +437,23 @@ cg_add_lab(33-shaders
     WINDOW_TEST phong.png --shader phong --width 96 --height 96
     PICTURE shaders.png)
 
+# Lab 34's tests hold the student's edges, normals and dihedral angles against OpenMesh's
+# (libopenmesh-dev: its halfedge mesh's boundary flags, face normals and calc_dihedral_angle;
+# TEST_LIBS, so a student file that calls OpenMesh does not link).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/34-npr)
+    find_package(OpenMesh REQUIRED)
+    cg_add_lab(34-npr
+        TITLE   "Expressive rendering: contours, creases, ridges and valleys on meshes, drawn as tapered strokes"
+        HEADER  npr.h
+        STUDENT npr.cpp
+        GIVEN   surfaces.cpp drawing.cpp
+        LIBS    cg_mesh
+        TEST_LIBS OpenMeshCore
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST lines_live.png --width 96
+        PICTURE lines.png)
+endif()
+
 # Lab 35's tests hold the student's integrators against Boost.Odeint's runge_kutta4 and its
 # adaptive runge_kutta_dopri5 on the same systems (TEST_LIBS: header-only, so the rubric's
 # reference_headers refuses a submission that includes it). One test file includes it.

@@ -1,0 +1,211 @@
+// Lab 34-npr: the lab's meshes (given). See surfaces.h.
+#include "surfaces.h"
+
+#include "cg/error.h"
+#include "cg/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+namespace npr {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A quad a b c d (counter-clockwise from the front) as two triangles, cut along a-c.
+void addQuad(cg::TriMesh& m, int a, int b, int c, int d) {
+    m.triangles.push_back({a, b, c});
+    m.triangles.push_back({a, c, d});
+}
+
+void checkCount(int n, int least, const char* what) {
+    if (n < least)
+        throw std::invalid_argument(std::string(what) + " must be at least " +
+                                    std::to_string(least));
+}
+
+} // namespace
+
+cg::TriMesh uvSphere(int slices, int stacks) {
+    checkCount(slices, 3, "slices");
+    checkCount(stacks, 2, "stacks");
+    cg::TriMesh m;
+    m.positions.push_back({0, 0, 1}); // 0: the north pole
+    for (int i = 1; i < stacks; ++i) {
+        const double theta = kPi * i / stacks;
+        for (int j = 0; j < slices; ++j) {
+            const double phi = 2 * kPi * j / slices;
+            m.positions.push_back(
+                {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
+        }
+    }
+    const int south = int(m.positions.size());
+    m.positions.push_back({0, 0, -1});
+    auto ring = [&](int i, int j) { return 1 + (i - 1) * slices + (j % slices); };
+    for (int j = 0; j < slices; ++j) {
+        m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+        for (int i = 1; i + 1 < stacks; ++i)
+            addQuad(m, ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j + 1));
+        m.triangles.push_back({south, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
+    }
+    return m;
+}
+
+cg::TriMesh hemisphere(int slices, int stacks) {
+    checkCount(stacks, 1, "stacks");
+    const cg::TriMesh full = uvSphere(slices, 2 * stacks);
+    // The north cap: the pole, rings 1..stacks (the last is the equator), and the triangles of
+    // the first stacks bands (slices per band, each band's triangles in order per slice).
+    cg::TriMesh m;
+    const int keep = 1 + stacks * slices;
+    m.positions.assign(full.positions.begin(), full.positions.begin() + keep);
+    for (const glm::ivec3& t : full.triangles)
+        if (t.x < keep && t.y < keep && t.z < keep) m.triangles.push_back(t);
+    return m;
+}
+
+cg::TriMesh torus(double R, double r, int major, int minor) {
+    checkCount(major, 3, "major");
+    checkCount(minor, 3, "minor");
+    cg::TriMesh m;
+    for (int i = 0; i < major; ++i) {
+        const double theta = 2 * kPi * i / major;
+        for (int j = 0; j < minor; ++j) {
+            const double phi = 2 * kPi * j / minor;
+            const double rho = R + r * std::cos(phi);
+            m.positions.push_back({rho * std::cos(theta), rho * std::sin(theta), r * std::sin(phi)});
+        }
+    }
+    // Exact zeros where the formulas give them in exact arithmetic (sin 2 pi j / minor at
+    // j = minor / 2), so that equators lie exactly in z = 0.
+    for (glm::dvec3& p : m.positions)
+        if (std::abs(p.z) < 1e-15 * r) p.z = 0;
+    auto at = [&](int i, int j) { return (i % major) * minor + (j % minor); };
+    for (int i = 0; i < major; ++i)
+        for (int j = 0; j < minor; ++j)
+            addQuad(m, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+    return m;
+}
+
+cg::TriMesh cube() {
+    cg::TriMesh m;
+    for (int k = 0; k < 8; ++k)
+        m.positions.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
+    addQuad(m, 1, 3, 7, 5); // x = +1
+    addQuad(m, 0, 4, 6, 2); // x = -1
+    addQuad(m, 2, 6, 7, 3); // y = +1
+    addQuad(m, 0, 1, 5, 4); // y = -1
+    addQuad(m, 4, 5, 7, 6); // z = +1
+    addQuad(m, 0, 2, 3, 1); // z = -1
+    return m;
+}
+
+cg::TriMesh flatGrid(int n) {
+    checkCount(n, 1, "n");
+    cg::TriMesh m;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j)
+            m.positions.push_back({-1 + 2.0 * j / n, -1 + 2.0 * i / n, 0});
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int a = i * (n + 1) + j;
+            addQuad(m, a, a + 1, a + n + 2, a + n + 1);
+        }
+    return m;
+}
+
+cg::TriMesh foldedSheet(double foldDegrees) {
+    const double a = foldDegrees * kPi / 180;
+    cg::TriMesh m;
+    m.positions = {{-1, 0, 0}, {0, 0, 0}, {std::cos(a), 0, std::sin(a)},
+                   {-1, 1, 0}, {0, 1, 0}, {std::cos(a), 1, std::sin(a)}};
+    addQuad(m, 0, 1, 4, 3);
+    addQuad(m, 1, 2, 5, 4);
+    return m;
+}
+
+cg::TriMesh lathe(const std::vector<glm::dvec2>& profile, int slices) {
+    checkCount(slices, 3, "slices");
+    checkCount(int(profile.size()), 2, "a profile's points");
+    cg::TriMesh m;
+    std::vector<int> first; // each profile point's first vertex
+    for (const glm::dvec2& p : profile) {
+        first.push_back(int(m.positions.size()));
+        if (p.x == 0) {
+            m.positions.push_back({0, p.y, 0});
+            continue;
+        }
+        for (int j = 0; j < slices; ++j) {
+            const double phi = 2 * kPi * j / slices;
+            // Counter-clockwise seen from above (+y), so that the outside is the front.
+            m.positions.push_back({p.x * std::cos(phi), p.y, -p.x * std::sin(phi)});
+        }
+    }
+    auto at = [&](std::size_t k, int j) {
+        return profile[k].x == 0 ? first[k] : first[k] + j % slices;
+    };
+    for (std::size_t k = 0; k + 1 < profile.size(); ++k)
+        for (int j = 0; j < slices; ++j) {
+            const int a = at(k, j), b = at(k, j + 1), c = at(k + 1, j + 1), d = at(k + 1, j);
+            if (profile[k].x == 0)
+                m.triangles.push_back({a, c, d});
+            else if (profile[k + 1].x == 0)
+                m.triangles.push_back({a, b, c});
+            else
+                addQuad(m, a, b, c, d);
+        }
+    return m;
+}
+
+std::vector<glm::dvec2> vaseProfile() {
+    // From the bottom's centre up: a foot with a sharp rim, a waist (a valley where it meets the
+    // foot), a round belly, a neck and a flared lip, open at the top.
+    std::vector<glm::dvec2> p = {{0.0, -1.0}, {0.55, -1.0}, {0.62, -0.9}, {0.40, -0.82}};
+    for (int k = 0; k <= 10; ++k) { // the belly: part of a circle
+        const double a = -0.45 * kPi + 0.8 * kPi * k / 10;
+        p.push_back({0.42 + 0.42 * std::cos(a), 0.0 + 0.5 * std::sin(a)});
+    }
+    p.insert(p.end(), {{0.30, 0.62}, {0.28, 0.78}, {0.45, 0.95}, {0.50, 1.0}});
+    return p;
+}
+
+cg::TriMesh readMesh(const std::string& path) {
+    const std::vector<cg::Triangle> corners = cg::loadObj(path);
+    cg::TriMesh m;
+    std::map<std::tuple<double, double, double>, int> index;
+    for (const cg::Triangle& t : corners) {
+        glm::ivec3 tri;
+        for (int k = 0; k < 3; ++k) {
+            const auto key = std::make_tuple(t.p[k].x, t.p[k].y, t.p[k].z);
+            auto [it, added] = index.try_emplace(key, int(m.positions.size()));
+            if (added) m.positions.push_back(t.p[k]);
+            tri[k] = it->second;
+        }
+        const std::size_t f = m.triangles.size();
+        if (tri.x == tri.y || tri.y == tri.z || tri.z == tri.x ||
+            glm::length(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0])) == 0)
+            throw cg::InputError(path + ": triangle " + std::to_string(f + 1) +
+                                 " is degenerate (its corners are on one line)");
+        m.triangles.push_back(tri);
+    }
+    // An edge may have one triangle (the rim of an open mesh) or two; a third is a surface
+    // this lab's lines are not defined on.
+    std::map<std::pair<int, int>, int> uses;
+    for (std::size_t f = 0; f < m.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int a = m.triangles[f][k], b = m.triangles[f][(k + 1) % 3];
+            if (++uses[{std::min(a, b), std::max(a, b)}] > 2)
+                throw cg::InputError(path + ": triangle " + std::to_string(f + 1) +
+                                     " is the third on one edge (the mesh is not a manifold)");
+        }
+    return m;
+}
+
+} // namespace npr
