@@ -60,10 +60,11 @@ TEST(Extremes, Task3_SlightFoldsKeepTheirAngle) {
         const cg::TriMesh m = foldedSheet(degrees);
         const Edges edges = edgesFromOpenMesh(m);
         for (const Edge& e : edges)
-            if (e.v0 == 1 && e.v1 == 4)
+            if (e.v0 == 1 && e.v1 == 4) {
                 EXPECT_NEAR(dihedralAngle(m, e), degrees * kPi / 180, 1e-3 * degrees * kPi / 180)
                     << "a fold of " << degrees << " degrees: acos of the normals' dot product "
                     << "loses a slight fold; atan2(|n0 x n1|, n0 . n1) keeps it (§34.5)";
+            }
     }
     const cg::TriMesh g = flatGrid(3);
     for (const Edge& e : edgesFromOpenMesh(g))

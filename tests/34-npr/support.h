@@ -7,7 +7,11 @@
 #include "npr.h"
 #include "surfaces.h"
 
+// OpenMesh's headers warn under -Wextra (its kernel's handles): not the lab's code.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#pragma GCC diagnostic pop
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 

@@ -54,8 +54,9 @@ TEST(Unit, Task1_EdgesMatchOpenMesh) {
             EXPECT_EQ(got[k].face1 < 0, want[k].boundary)
                 << "edge " << want[k].v0 << "-" << want[k].v1
                 << ": a boundary edge has face1 = -1, an inner edge two triangles";
-            if (got[k].face1 >= 0)
+            if (got[k].face1 >= 0) {
                 EXPECT_LT(got[k].face0, got[k].face1) << "face0 is the lower triangle index";
+            }
         }
     }
 }
@@ -195,12 +196,16 @@ TEST(Unit, Task3_ThresholdIsInRadians) {
         << "a sheet folded 40 degrees has no crease at 41 degrees";
 }
 
+// OpenMesh takes the angle as acos(n0 . n1), which near 0 is off by up to sqrt(2 eps), 2.1e-8
+// (the flat edges inside the vase's bottom): the tolerance is 3e-8.
+constexpr double kOpenMeshAngleError = 3e-8;
+
 TEST(Unit, Task3_DihedralAnglesMatchOpenMesh) {
     for (const cg::TriMesh& m : {torus(1, 0.4, 16, 8), readMesh(dataFile("vase.obj"))}) {
         const Edges edges = edgesFromOpenMesh(m);
         const std::vector<ReferenceEdge> want = referenceEdges(toOpenMesh(m));
         for (std::size_t k = 0; k < edges.size(); ++k)
-            ASSERT_NEAR(dihedralAngle(m, edges[k]), std::abs(want[k].dihedral), 1e-9)
+            ASSERT_NEAR(dihedralAngle(m, edges[k]), std::abs(want[k].dihedral), kOpenMeshAngleError)
                 << "edge " << edges[k].v0 << "-" << edges[k].v1
                 << ": the angle between the two face normals, in radians, against OpenMesh's "
                    "calc_dihedral_angle (§34.5)";
@@ -241,7 +246,7 @@ TEST(Unit, Task4_SignedAnglesMatchOpenMesh) {
         const Edges edges = edgesFromOpenMesh(m);
         const std::vector<ReferenceEdge> want = referenceEdges(toOpenMesh(m));
         for (std::size_t k = 0; k < edges.size(); ++k)
-            ASSERT_NEAR(signedDihedralAngle(m, edges[k]), want[k].dihedral, 1e-9)
+            ASSERT_NEAR(signedDihedralAngle(m, edges[k]), want[k].dihedral, kOpenMeshAngleError)
                 << "edge " << edges[k].v0 << "-" << edges[k].v1
                 << ": against OpenMesh's calc_dihedral_angle, positive where convex (a ridge), "
                    "negative where concave (a valley) (§34.5.1)";
