@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
@@ -176,8 +179,43 @@ std::vector<glm::dvec2> vaseProfile() {
     return p;
 }
 
+namespace {
+
+// The line of each "f" line of an OBJ file, once per triangle it makes (a face of k corners is
+// k - 2 triangles, fanned as the loader fans them), so that a problem names its line; and a face
+// that names a vertex the file does not have is refused here with its line.
+std::vector<int> faceLines(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::vector<std::string>> lines;
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(cg::lineWords(line));
+    long vertices = 0;
+    for (const auto& w : lines)
+        vertices += !w.empty() && w[0] == "v";
+    std::vector<int> out;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const auto& w = lines[k];
+        if (w.empty() || w[0] != "f") continue;
+        for (std::size_t c = 1; c < w.size(); ++c) {
+            const long i = std::strtol(w[c].c_str(), nullptr, 10); // the index before any '/'
+            if (i == 0 || i > vertices || i < -vertices)
+                throw cg::InputError(path, int(k + 1),
+                                     "face corner '" + w[c] + "' names no vertex (the file has " +
+                                         std::to_string(vertices) + ")");
+        }
+        for (std::size_t t = 3; t < w.size(); ++t)
+            out.push_back(int(k + 1));
+    }
+    return out;
+}
+
+} // namespace
+
 cg::TriMesh readMesh(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path)) throw cg::InputError(path + ": no such mesh file");
+    const std::vector<int> lines = faceLines(path);
     const std::vector<cg::Triangle> corners = cg::loadObj(path);
+    auto lineOf = [&](std::size_t f) { return f < lines.size() ? lines[f] : 0; };
     cg::TriMesh m;
     std::map<std::tuple<double, double, double>, int> index;
     for (const cg::Triangle& t : corners) {
@@ -191,8 +229,8 @@ cg::TriMesh readMesh(const std::string& path) {
         const std::size_t f = m.triangles.size();
         if (tri.x == tri.y || tri.y == tri.z || tri.z == tri.x ||
             glm::length(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0])) == 0)
-            throw cg::InputError(path + ": triangle " + std::to_string(f + 1) +
-                                 " is degenerate (its corners are on one line)");
+            throw cg::InputError(path, lineOf(f),
+                                 "the triangle is degenerate (its corners are on one line)");
         m.triangles.push_back(tri);
     }
     // An edge may have one triangle (the rim of an open mesh) or two; a third is a surface
@@ -202,8 +240,8 @@ cg::TriMesh readMesh(const std::string& path) {
         for (int k = 0; k < 3; ++k) {
             const int a = m.triangles[f][k], b = m.triangles[f][(k + 1) % 3];
             if (++uses[{std::min(a, b), std::max(a, b)}] > 2)
-                throw cg::InputError(path + ": triangle " + std::to_string(f + 1) +
-                                     " is the third on one edge (the mesh is not a manifold)");
+                throw cg::InputError(path, lineOf(f),
+                                     "a third triangle on one edge (the mesh is not a manifold)");
         }
     return m;
 }

@@ -121,7 +121,10 @@ TEST(Extremes, Task5_DegenerateStrokes) {
 // Guards against a chain that runs past a junction, or stops in the middle of a path: a
 // vertex where four edges meet (an X) gives four chains; and against an empty set.
 TEST(Extremes, Task5_ChainsAtAJunctionOfFour) {
-    const Edges x = {{0, 1, 0, -1}, {0, 2, 0, -1}, {0, 3, 0, -1}, {0, 4, 0, -1}};
-    EXPECT_EQ(chainEdges(x).size(), 4u) << "an X: four chains from its centre (§34.3)";
+    // The centre (5) has the highest index, so chains reach it from the arms' ends first.
+    const Edges x = {{1, 5, 0, -1}, {2, 5, 0, -1}, {3, 5, 0, -1}, {4, 5, 0, -1}};
+    EXPECT_EQ(chainEdges(x).size(), 4u)
+        << "an X: four chains, one per arm; a chain that runs on through the junction (a vertex "
+           "of three or more edges) joins two arms into one (§34.3)";
     EXPECT_TRUE(chainEdges({}).empty()) << "no edges: no chains";
 }
