@@ -385,7 +385,7 @@ TEST(Images, Task2_TorusContours) {
     LineStyle style;
     style.taper = 0;
     cg::testing::expectMatchesReference(
-        "torus", drawLines(t, camera, lines, style).render(2.0f),
+        "torus", drawLines(t, camera, lines, style).render(3.0f),
         "the torus's contours from (30, 35) degrees, hidden ones left out: check the contour test "
         "(Task 34.2) and the strokes (Task 34.5)");
 }
@@ -396,7 +396,7 @@ TEST(Images, Task5_Vase) {
     cg::testing::expectMatchesReference(
         "vase",
         drawLines(m, camera, extractLines(m, meshEdges(m), viewOf(camera), 35 * kPi / 180))
-            .render(2.0f),
+            .render(3.0f),
         "the vase as the driver draws it (lines.png): contours, ridges and valleys, tapered "
         "strokes; check Tasks 34.1-34.4 first, then the stroke's width and taper (34.5)");
 }
