@@ -51,14 +51,16 @@ Edges visibleEdges(const cg::TriMesh& mesh, const Edges& edges, const cg::Camera
     }
     const cg::RayScene rays(scene);
     const bool perspective = camera.projection == cg::Camera::Projection::Perspective;
-    const glm::dvec3 forward = glm::normalize(camera.target - camera.position);
+    const glm::dvec3 ahead = camera.target - camera.position;
     Edges seen;
     for (const Edge& e : edges) {
         const glm::dvec3 mid =
             0.5 * (mesh.positions[std::size_t(e.v0)] + mesh.positions[std::size_t(e.v1)]);
         // Perspective: from the eye to the midpoint. Orthographic: from far back along the view.
         const glm::dvec3 from =
-            perspective ? camera.position : mid - forward * (10 * glm::length(mid - camera.position) + 10);
+            perspective ? camera.position
+                        : mid - ahead * ((10 * glm::length(mid - camera.position) + 10) /
+                                         glm::length(ahead));
         const double length = glm::length(mid - from);
         if (!rays.anyHit(from, (mid - from) / length, 0.0, length * (1 - 1e-4))) seen.push_back(e);
     }

@@ -236,13 +236,14 @@ cg::TriMesh readMesh(const std::string& path) {
     // An edge may have one triangle (the rim of an open mesh) or two; a third is a surface
     // this lab's lines are not defined on.
     std::map<std::pair<int, int>, int> uses;
-    for (std::size_t f = 0; f < m.triangles.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const int a = m.triangles[f][k], b = m.triangles[f][(k + 1) % 3];
-            if (++uses[{std::min(a, b), std::max(a, b)}] > 2)
+    std::size_t f = 0;
+    for (const glm::ivec3& t : m.triangles) {
+        for (const auto& side : {std::minmax(t.x, t.y), std::minmax(t.y, t.z), std::minmax(t.z, t.x)})
+            if (++uses[side] == 3)
                 throw cg::InputError(path, lineOf(f),
                                      "a third triangle on one edge (the mesh is not a manifold)");
-        }
+        ++f;
+    }
     return m;
 }
 

@@ -204,7 +204,7 @@ TEST(Unit, Task3_DihedralAnglesMatchOpenMesh) {
     for (const cg::TriMesh& m : {torus(1, 0.4, 16, 8), readMesh(dataFile("vase.obj"))}) {
         const Edges edges = edgesFromOpenMesh(m);
         const std::vector<ReferenceEdge> want = referenceEdges(toOpenMesh(m));
-        for (std::size_t k = 0; k < edges.size(); ++k)
+        for (std::size_t k = 0, n = edges.size(); k < n; ++k)
             ASSERT_NEAR(dihedralAngle(m, edges[k]), std::abs(want[k].dihedral), kOpenMeshAngleError)
                 << "edge " << edges[k].v0 << "-" << edges[k].v1
                 << ": the angle between the two face normals, in radians, against OpenMesh's "
@@ -245,7 +245,7 @@ TEST(Unit, Task4_SignedAnglesMatchOpenMesh) {
     for (const cg::TriMesh& m : {torus(1, 0.4, 16, 8), readMesh(dataFile("vase.obj"))}) {
         const Edges edges = edgesFromOpenMesh(m);
         const std::vector<ReferenceEdge> want = referenceEdges(toOpenMesh(m));
-        for (std::size_t k = 0; k < edges.size(); ++k)
+        for (std::size_t k = 0, n = edges.size(); k < n; ++k)
             ASSERT_NEAR(signedDihedralAngle(m, edges[k]), want[k].dihedral, kOpenMeshAngleError)
                 << "edge " << edges[k].v0 << "-" << edges[k].v1
                 << ": against OpenMesh's calc_dihedral_angle, positive where convex (a ridge), "
