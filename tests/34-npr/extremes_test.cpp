@@ -115,7 +115,9 @@ TEST(Extremes, Task5_DegenerateStrokes) {
         EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << "no NaN in the outline";
     EXPECT_NEAR(std::abs(polygonArea(o)), 4.0, 1e-6);
     EXPECT_EQ(strokeWidth(0, 0, 1, 0.3), 0.0) << "a stroke of length 0 has no width to taper";
-    EXPECT_EQ(strokeWidth(0.5, 1, 1, 0.5), 1.0) << "taper 0.5: full width at the middle only";
+    EXPECT_EQ(strokeWidth(0.5, 1, 1, 0.5), 1.0)
+        << "taper 0.5: the full width is reached at the middle only; 0 there means the taper is "
+           "inverted (§34.3)";
 }
 
 // Guards against a chain that runs past a junction, or stops in the middle of a path: a
