@@ -159,6 +159,23 @@ cg_add_lab(07-geometry
     STUDENT geometry.cpp
     PICTURE overview.png)
 
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/09-mesh-functions)
+    # meshoptimizer: the tests hold splitSeams (Task 09.5) against its vertex remap; OpenImageIO's
+    # interppixel_NDC holds the texture lookup (Task 09.6); cg_mesh's Embree barycentrics hold
+    # the weights (Task 09.1).
+    find_package(meshoptimizer REQUIRED)
+    cg_add_lab(09-mesh-functions
+        TITLE   "Functions on meshes: barycentric and scanline interpolation, triangulations, seams, texture mapping"
+        HEADER  mesh_functions.h
+        STUDENT mesh_functions.cpp
+        GIVEN   surfaces.cpp pictures.cpp
+        LIBS    cg_mesh tinyobjloader::tinyobjloader_double
+        TEST_LIBS meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST grid.png --width 64
+        PICTURE textured.png)
+endif()
+
 cg_add_lab(02-clock-scene
     TITLE   "2D graphics: a retained-mode scene graph, templates instanced under transforms, a clock"
     HEADER  clock.h
