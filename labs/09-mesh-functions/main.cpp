@@ -38,8 +38,8 @@ namespace {
 // makes what the written tasks allow and names the rest.
 cg::TaskSurvey surveyMeshFunctionTasks() {
     const PlanarMesh one{{{0, 0}, {1, 0}, {0, 1}}, {{0, 1, 2}}};
-    const TexturedMesh tex{{glm::dvec3(0), {1, 0, 0}, {0, 1, 0}}, {glm::dvec2(0), {1, 0}, {0, 1}},
-                           {{0, 1, 2}}};
+    const TexturedMesh tex{
+        {glm::dvec3(0), {1, 0, 0}, {0, 1, 0}}, {glm::dvec2(0), {1, 0}, {0, 1}}, {{0, 1, 2}}};
     // clang-format off
     return cg::TaskSurvey("09-mesh-functions", {
         {"09.1", "barycentric weights", [] { barycentricWeights({0.2, 0.2}, {0, 0}, {1, 0}, {0, 1}); }},
@@ -87,9 +87,15 @@ int main(int argc, char** argv) {
             {"interpolation.png", [&] { return interpolationPicture(width); }, {}},
             {"scanline.png", [&] { return scanlinePicture(width); }, {}},
             {"diagonals.png", [&] { return diagonalsPicture(panel); }, {}},
-            {"textured.png", [&] { return texturedPicture(box, width, width, {1.0, 0.8, 1.6}); }, {}},
+            {"textured.png",
+             [&] {
+                 return texturedPicture(box, width, width, {1.0, 0.8, 1.6});
+             },
+             {}},
             {"cylinder.png",
-             [&] { return texturedPicture(cylinderMesh(16, 4), width, width, {0.35, 0.5, 1.0}); },
+             [&] {
+                 return texturedPicture(cylinderMesh(16, 4), width, width, {0.35, 0.5, 1.0});
+             },
              {}},
         };
         for (Picture& p : pictures) // everything is made before anything is written
@@ -132,7 +138,8 @@ int main(int argc, char** argv) {
             for (Diagonal d : {Diagonal::Rising, Diagonal::Falling})
                 std::printf("the square with 1 at (0, 0) and (1, 1), 0 at the other corners, cut "
                             "along the %s diagonal: %.3g at its centre\n",
-                            diagonalName(d), gridValue(triangulateGrid(1, d, ridge), 1, corners, {0.5, 0.5}));
+                            diagonalName(d),
+                            gridValue(triangulateGrid(1, d, ridge), 1, corners, {0.5, 0.5}));
         });
         if (flags.study)
             tasks.attempt("study.csv and study.png", [&] { runStudy(out, flags.quiet); });

@@ -60,11 +60,14 @@ cg::Image interpolationPicture(int size) {
 cg::Image scanlinePicture(int size) {
     ValueImage values(size, size);
     const double s = size;
-    scanlineTriangle(values, {glm::dvec2(0.1 * s, 0.15 * s), {0.55 * s, 0.05 * s}, {0.3 * s, 0.9 * s}},
+    scanlineTriangle(values,
+                     {glm::dvec2(0.1 * s, 0.15 * s), {0.55 * s, 0.05 * s}, {0.3 * s, 0.9 * s}},
                      {glm::dvec3(1, 0.1, 0.1), {0.1, 1, 0.1}, {0.1, 0.1, 1}});
-    scanlineTriangle(values, {glm::dvec2(0.6 * s, 0.1 * s), {0.95 * s, 0.55 * s}, {0.45 * s, 0.7 * s}},
+    scanlineTriangle(values,
+                     {glm::dvec2(0.6 * s, 0.1 * s), {0.95 * s, 0.55 * s}, {0.45 * s, 0.7 * s}},
                      {glm::dvec3(1, 0.9, 0.1), {0.1, 0.8, 0.9}, {0.9, 0.1, 0.8}});
-    scanlineTriangle(values, {glm::dvec2(0.5 * s, 0.78 * s), {0.9 * s, 0.65 * s}, {0.8 * s, 0.97 * s}},
+    scanlineTriangle(values,
+                     {glm::dvec2(0.5 * s, 0.78 * s), {0.9 * s, 0.65 * s}, {0.8 * s, 0.97 * s}},
                      {glm::dvec3(0.05), {0.6, 0.6, 0.6}, {1, 1, 1}});
     cg::Image image(size, size);
     for (int y = 0; y < size; ++y)
@@ -165,8 +168,9 @@ cg::Image texturedPicture(const CornerMesh& corners, int width, int height, glm:
                 continue;
             }
             const glm::ivec3 v = mesh.triangles[size_t(h.triangle)];
-            const glm::dvec3 n = glm::normalize(glm::cross(mesh.positions[size_t(v[1])] - mesh.positions[size_t(v[0])],
-                                                           mesh.positions[size_t(v[2])] - mesh.positions[size_t(v[0])]));
+            const glm::dvec3 n = glm::normalize(
+                glm::cross(mesh.positions[size_t(v[1])] - mesh.positions[size_t(v[0])],
+                           mesh.positions[size_t(v[2])] - mesh.positions[size_t(v[0])]));
             const float light = float(0.25 + 0.75 * std::fabs(glm::dot(n, h.direction)));
             const glm::dvec2 uv = textureCoordinate(mesh, h.triangle, h.b1, h.b2);
             image.setRgb(x, y, light * sampleTexture(texture, uv));
@@ -190,7 +194,8 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
                         "RMS error against the function itself",
                         "milliseconds for 200 x 200 values (median of 5 runs)");
     if (!quiet)
-        std::printf("\nthe study: two crossed ridges (surfaces.h) on n x n grids, %d x %d points each:\n  %-18s %5s "
+        std::printf("\nthe study: two crossed ridges (surfaces.h) on n x n grids, %d x %d points "
+                    "each:\n  %-18s %5s "
                     "%11s %11s %9s\n",
                     kSamples, kSamples, "scheme", "n", "rms error", "max error", "ms");
     cg::Progress progress("study", long(schemes.size() * sizes.size()), quiet);

@@ -14,9 +14,12 @@ namespace meshfn {
 
 const char* diagonalName(Diagonal d) {
     switch (d) {
-    case Diagonal::Rising: return "rising";
-    case Diagonal::Falling: return "falling";
-    case Diagonal::Adaptive: return "adaptive";
+    case Diagonal::Rising:
+        return "rising";
+    case Diagonal::Falling:
+        return "falling";
+    case Diagonal::Adaptive:
+        return "adaptive";
     }
     return "?";
 }
@@ -25,8 +28,8 @@ namespace {
 
 // One face corner's index ("3", "-1"): 1-based among the `count` read so far, or negative,
 // counted back from the last. Returns the 0-based index; throws naming the line.
-int cornerIndex(const std::string& word, int count, const char* what, int corner,
-                const std::string& path, int line) {
+int cornerIndex(const std::string& word, int count, const char* what, const char* plural,
+                int corner, const std::string& path, int line) {
     int value = 0;
     const char* end = word.data() + word.size();
     const auto [ptr, ec] = std::from_chars(word.data(), end, value);
@@ -39,15 +42,15 @@ int cornerIndex(const std::string& word, int count, const char* what, int corner
         throw cg::InputError(path, line,
                              "face corner " + std::to_string(corner) + " names " + what + " " +
                                  word + ", but the file has " + std::to_string(count) + " " +
-                                 what + (count == 1 ? "" : "s") + " before this line");
+                                 (count == 1 ? std::string(what) : plural) + " before this line");
     return int(index);
 }
 
 // Every line checked before tinyobjloader reads the file (it reads "nan" or a missing number as
 // 0, and an index out of range without a word): what it then reads is sound.
 void checkObjLines(const std::string& path) {
-    static const std::set<std::string> known{"v", "vt", "vn", "f", "o", "g", "s", "usemtl",
-                                             "mtllib"};
+    static const std::set<std::string> known{"v", "vt", "vn",     "f",     "o",
+                                             "g", "s",  "usemtl", "mtllib"};
     std::ifstream in(path, std::ios::binary);
     std::string text;
     int vertices = 0, uvs = 0, normals = 0;
@@ -85,12 +88,12 @@ void checkObjLines(const std::string& path) {
                                              "') has no texture coordinate: corners are v/vt "
                                              "or v/vt/vn");
                 const size_t s2 = c.find('/', s1 + 1);
-                cornerIndex(c.substr(0, s1), vertices, "vertex", int(k), path, n);
-                cornerIndex(c.substr(s1 + 1, s2 == std::string::npos ? std::string::npos
-                                                                      : s2 - s1 - 1),
-                            uvs, "texture coordinate", int(k), path, n);
+                cornerIndex(c.substr(0, s1), vertices, "vertex", "vertices", int(k), path, n);
+                cornerIndex(
+                    c.substr(s1 + 1, s2 == std::string::npos ? std::string::npos : s2 - s1 - 1),
+                    uvs, "texture coordinate", "texture coordinates", int(k), path, n);
                 if (s2 != std::string::npos)
-                    cornerIndex(c.substr(s2 + 1), normals, "normal", int(k), path, n);
+                    cornerIndex(c.substr(s2 + 1), normals, "normal", "normals", int(k), path, n);
             }
         }
     }
@@ -107,12 +110,12 @@ CornerMesh readCornerObj(const std::string& path) {
     std::string warn, err;
     std::ifstream in(path);
     if (!tinyobj::LoadObj(&attrib, &shapes, &ignored, &warn, &err, &in, nullptr, true))
-        throw cg::InputError(path + ": " + (err.empty() ? "not a readable OBJ file"
-                                                        : err.substr(0, err.find('\n'))));
+        throw cg::InputError(
+            path + ": " +
+            (err.empty() ? "not a readable OBJ file" : err.substr(0, err.find('\n'))));
     CornerMesh m;
     for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
-        m.positions.push_back(
-            {attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
+        m.positions.push_back({attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
     for (size_t i = 0; i + 1 < attrib.texcoords.size(); i += 2)
         m.uvs.push_back({attrib.texcoords[i], attrib.texcoords[i + 1]});
     for (const glm::dvec3& p : m.positions)
@@ -129,7 +132,8 @@ CornerMesh readCornerObj(const std::string& path) {
             m.positionIndex.push_back(p);
             m.uvIndex.push_back(t);
         }
-    if (m.positionIndex.empty()) throw cg::InputError(path + ": no faces (an OBJ mesh needs 'f' lines)");
+    if (m.positionIndex.empty())
+        throw cg::InputError(path + ": no faces (an OBJ mesh needs 'f' lines)");
     return m;
 }
 

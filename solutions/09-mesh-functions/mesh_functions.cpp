@@ -79,8 +79,8 @@ void scanlineTriangle(ValueImage& image, const std::array<glm::dvec2, 3>& p,
     for (int y = yFirst; y <= yLast; ++y) {
         const double yc = y + 0.5;
         const Crossing longEdge = along(yc, top, fTop, bottom, fBottom);
-        const Crossing shortEdge = yc < mid.y ? along(yc, top, fTop, mid, fMid)
-                                              : along(yc, mid, fMid, bottom, fBottom);
+        const Crossing shortEdge =
+            yc < mid.y ? along(yc, top, fTop, mid, fMid) : along(yc, mid, fMid, bottom, fBottom);
         const Crossing& left = longEdge.x <= shortEdge.x ? longEdge : shortEdge;
         const Crossing& right = longEdge.x <= shortEdge.x ? shortEdge : longEdge;
         const int xFirst = std::max(0, int(std::ceil(left.x - 0.5)));
@@ -129,8 +129,8 @@ PlanarMesh triangulateGrid(int n, Diagonal diagonal, const std::function<double(
 TexturedMesh splitSeams(const CornerMesh& mesh) {
     if (mesh.positionIndex.size() != mesh.uvIndex.size())
         throw cg::InputError("splitSeams: " + std::to_string(mesh.positionIndex.size()) +
-                             " triangles of positions but " +
-                             std::to_string(mesh.uvIndex.size()) + " of uvs");
+                             " triangles of positions but " + std::to_string(mesh.uvIndex.size()) +
+                             " of uvs");
     TexturedMesh out;
     std::map<std::pair<int, int>, int> vertexOf;
     for (size_t t = 0; t < mesh.positionIndex.size(); ++t) {

@@ -127,11 +127,11 @@ TEST(Extremes, Task3_ClippedToTheImageAndZeroHeight) {
 TEST(Extremes, Task5_TheBoxsSeams) {
     const TexturedMesh m = splitSeams(readCornerObj(std::string(CG_LAB_DATA_DIR) + "/box.obj"));
     EXPECT_EQ(m.positions.size(), 14u)
-        << (m.positions.size() == 8 ? "one vertex per position: seam values averaged instead of "
-                                      "kept per corner; "
-                                    : m.positions.size() == 36 ? "one vertex per corner: equal "
-                                                                 "pairs are one vertex; "
-                                                               : "")
+        << (m.positions.size() == 8    ? "one vertex per position: seam values averaged instead of "
+                                         "kept per corner; "
+            : m.positions.size() == 36 ? "one vertex per corner: equal "
+                                         "pairs are one vertex; "
+                                       : "")
         << kSeamHint;
     EXPECT_EQ(m.triangles.size(), 12u) << "six squares, two triangles each";
 }
@@ -169,16 +169,25 @@ TEST(Extremes, Task6_OneTexelTexture) {
 // ---------------------------------------------------------------- BadInput
 
 TEST(BadInput, Task1_ZeroAreaTriangle) {
-    expectRefused([] { barycentricWeights({0, 0}, {0, 0}, {1, 1}, {2, 2}); }, "zero area",
-                  "a triangle whose corners lie on one line");
-    expectRefused([] { barycentricWeights({0, 0}, {1, 1}, {1, 1}, {1, 1}); }, "zero area",
-                  "a triangle whose corners are one point");
+    expectRefused(
+        [] {
+            barycentricWeights({0, 0}, {0, 0}, {1, 1}, {2, 2});
+        },
+        "zero area", "a triangle whose corners lie on one line");
+    expectRefused(
+        [] {
+            barycentricWeights({0, 0}, {1, 1}, {1, 1}, {1, 1});
+        },
+        "zero area", "a triangle whose corners are one point");
 }
 
 TEST(BadInput, Task2_NotOneValuePerVertex) {
     const PlanarMesh m{{{0, 0}, {1, 0}, {0, 1}}, {{0, 1, 2}}};
-    expectRefused([&] { extend(m, {glm::dvec3(0), glm::dvec3(1)}, {0.2, 0.2}); }, "values",
-                  "two values for three vertices");
+    expectRefused(
+        [&] {
+            extend(m, {glm::dvec3(0), glm::dvec3(1)}, {0.2, 0.2});
+        },
+        "values", "two values for three vertices");
 }
 
 TEST(BadInput, Task4_NoCells) {

@@ -43,8 +43,8 @@ namespace {
 // orthographic camera, 64 x 64 rays.
 PlanarMesh fan() {
     PlanarMesh m;
-    m.positions = {{0.05, -0.1}, {-0.9, -0.95}, {0.95, -0.9}, {0.9, 0.97}, {-0.2, 0.9},
-                   {-0.95, 0.3}};
+    m.positions = {{0.05, -0.1}, {-0.9, -0.95}, {0.95, -0.9},
+                   {0.9, 0.97},  {-0.2, 0.9},   {-0.95, 0.3}};
     m.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 1}};
     return m;
 }
@@ -108,8 +108,7 @@ TEST(Unit, Task6_LookupMatchesOpenImageIO) {
             for (int c = 0; c < 3; ++c) {
                 worst = std::max(worst, double(std::fabs(got[c] - want[c])));
                 ASSERT_NEAR(got[c], want[c], 1e-5)
-                    << w << " x " << h << " texture at (u, v) = (" << uv.x << ", " << uv.y
-                    << ")"
+                    << w << " x " << h << " texture at (u, v) = (" << uv.x << ", " << uv.y << ")"
                     << (std::fabs(got[c] - flipped[c]) < 1e-5
                             ? ": that is the value at (u, 1 - v), texture v flipped: v = 0 is "
                               "the bottom row, so the row from the top is (1 - v) h - 1/2 "

@@ -206,7 +206,8 @@ TEST(Unit, Task4_GridLayout) {
         ASSERT_EQ(g.triangles.size(), size_t(2 * n * n)) << "two triangles per cell";
         for (int j = 0; j <= n; ++j)
             for (int i = 0; i <= n; ++i)
-                ASSERT_EQ(g.positions[size_t(j * (n + 1) + i)], glm::dvec2(double(i) / n, double(j) / n))
+                ASSERT_EQ(g.positions[size_t(j * (n + 1) + i)],
+                          glm::dvec2(double(i) / n, double(j) / n))
                     << "vertex (i, j) at (i / n, j / n), index j (n + 1) + i";
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
@@ -239,8 +240,8 @@ TEST(Unit, Task4_GridLayout) {
 // a valley: the same vertex values, two different functions.
 TEST(Unit, Task4_RidgeOrValley) {
     const std::vector<double> corners{1, 0, 0, 1};
-    EXPECT_NEAR(gridValue(triangulateGrid(1, Diagonal::Rising, ridge), 1, corners, {0.5, 0.5}),
-                1.0, 1e-12)
+    EXPECT_NEAR(gridValue(triangulateGrid(1, Diagonal::Rising, ridge), 1, corners, {0.5, 0.5}), 1.0,
+                1e-12)
         << "cut along the rising diagonal the centre lies on the edge between the two 1s (§9.3.1)";
     EXPECT_NEAR(gridValue(triangulateGrid(1, Diagonal::Falling, ridge), 1, corners, {0.5, 0.5}),
                 0.0, 1e-12)
@@ -317,8 +318,8 @@ TEST(Unit, Task5_NoSeamNoSplit) {
 
 // At the corners the weights pick a corner's uv; at the centroid, the mean.
 TEST(Unit, Task6_TextureCoordinateWorked) {
-    const TexturedMesh m{{glm::dvec3(0), {1, 0, 0}, {0, 1, 0}}, {{0.1, 0.2}, {0.7, 0.2}, {0.1, 0.9}},
-                         {{0, 1, 2}}};
+    const TexturedMesh m{
+        {glm::dvec3(0), {1, 0, 0}, {0, 1, 0}}, {{0.1, 0.2}, {0.7, 0.2}, {0.1, 0.9}}, {{0, 1, 2}}};
     EXPECT_EQ(textureCoordinate(m, 0, 0, 0), glm::dvec2(0.1, 0.2)) << "b1 = b2 = 0: corner 0";
     EXPECT_EQ(textureCoordinate(m, 0, 1, 0), glm::dvec2(0.7, 0.2)) << "b1 = 1: corner 1";
     EXPECT_EQ(textureCoordinate(m, 0, 0, 1), glm::dvec2(0.1, 0.9)) << "b2 = 1: corner 2";
@@ -371,8 +372,9 @@ TEST(Images, Task4_Diagonals) {
 
 TEST(Images, Task6_TexturedBox) {
     cg::testing::expectMatchesReference(
-        "textured", texturedPicture(readCornerObj(std::string(CG_LAB_DATA_DIR) + "/box.obj"), 96,
-                                    96, {1.0, 0.8, 1.6}),
+        "textured",
+        texturedPicture(readCornerObj(std::string(CG_LAB_DATA_DIR) + "/box.obj"), 96, 96,
+                        {1.0, 0.8, 1.6}),
         "the box with the cross of six squares folded around it, cells brighter upward: a "
         "picture upside down is v flipped, scrambled faces are the seams (§9.5, §9.6)");
 }
