@@ -157,10 +157,9 @@ TEST(Unit, Task3_MatchesTheLinearFunction) {
                 ASSERT_NEAR(image.values[i].x, want.x, 1e-9)
                     << "triangle " << k << ", pixel (" << x << ", " << y << ")"
                     << (y + 0.5 > midY ? ", below the middle vertex" : ", above the middle vertex")
-                    << ": not the plane through the corners' values. The span's ends lie on "
-                       "the long edge and on the short edge the row crosses: the wrong short "
-                       "edge (the upper one below the middle vertex, or the lower above it)? "
-                       "(§9.2.2)";
+                    << ": not the plane through the corners' values. Interpolate linearly along "
+                       "the long edge and the short edge the row crosses to the crossings, then "
+                       "along the span between them (§9.2.2)";
                 ASSERT_NEAR(image.values[i].y, want.y, 1e-9) << "each channel alike (§9.2.2)";
                 ASSERT_NEAR(image.values[i].z, want.z, 1e-9) << "each channel alike (§9.2.2)";
             }
@@ -187,8 +186,10 @@ TEST(Unit, Task3_CoversThePixelCentresInside) {
                 ASSERT_EQ(bool(image.covered[size_t(y) * 40 + size_t(x)]), nearest > 0)
                     << "triangle " << k << ", pixel (" << x << ", " << y << ") is "
                     << (nearest > 0 ? "inside but not written" : "outside but written")
-                    << ": each row's span runs from one crossing to the other, pixel centres "
-                       "at x + 1/2, rows at y + 1/2 (§9.2.2)";
+                    << ": each row's span runs from the long edge to the short edge the row "
+                       "crosses, the upper one above the middle vertex and the lower one below "
+                       "it (a span out to the wrong short edge, extended past the middle "
+                       "vertex?); pixel centres at x + 1/2, rows at y + 1/2 (§9.2.2)";
             }
     }
 }
