@@ -119,9 +119,10 @@ CornerMesh readCornerObj(const std::string& path) {
     for (size_t i = 0; i + 1 < attrib.texcoords.size(); i += 2)
         m.uvs.push_back({attrib.texcoords[i], attrib.texcoords[i + 1]});
     for (const glm::dvec3& p : m.positions)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            throw cg::InputError(path + ": tinyobjloader read a vertex as not finite "
-                                        "(an exponent out of range?)");
+        for (int axis = 0; axis < 3; ++axis)
+            if (!std::isfinite(p[axis]))
+                throw cg::InputError(path + ": tinyobjloader read a vertex as not finite "
+                                            "(an exponent out of range?)");
     for (const tinyobj::shape_t& shape : shapes)
         for (size_t f = 0; f + 2 < shape.mesh.indices.size(); f += 3) {
             glm::ivec3 p, t;

@@ -15,10 +15,10 @@ using namespace meshfntest;
 // both areas change sign and the ratios stay.
 TEST(Unit, Task1_WorkedWeights) {
     const glm::dvec2 a(0, 0), b(1, 0), c(0, 1), p(0.25, 0.25);
-    const glm::dvec3 w = barycentricWeights(p, a, b, c);
-    EXPECT_NEAR(w.x, 0.5, 1e-15) << "alpha: area(p, b, c) / area(a, b, c) (§9.2)";
-    EXPECT_NEAR(w.y, 0.25, 1e-15) << "beta: area(p, c, a) / area(a, b, c) (§9.2)";
-    EXPECT_NEAR(w.z, 0.25, 1e-15) << "gamma: area(p, a, b) / area(a, b, c) (§9.2)";
+    const glm::dvec3 got = barycentricWeights(p, a, b, c);
+    EXPECT_NEAR(got.x, 0.5, 1e-15) << "alpha: area(p, b, c) / area(a, b, c) (§9.2)";
+    EXPECT_NEAR(got.y, 0.25, 1e-15) << "beta: area(p, c, a) / area(a, b, c) (§9.2)";
+    EXPECT_NEAR(got.z, 0.25, 1e-15) << "gamma: area(p, a, b) / area(a, b, c) (§9.2)";
     const glm::dvec3 cw = barycentricWeights(p, a, c, b);
     EXPECT_NEAR(cw.x, 0.5, 1e-15) << "a clockwise triangle has the same weights (§9.2)";
     EXPECT_NEAR(cw.y, 0.25, 1e-15) << "a clockwise triangle: the weight of its second corner, c";
