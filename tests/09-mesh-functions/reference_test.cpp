@@ -69,6 +69,7 @@ TEST(Unit, Task2_LocateMatchesEmbree) {
     const int n = 64;
     const std::vector<cg::MeshHit> hits = cg::meshHits(tri, cam, n, n);
     int compared = 0;
+    double worst = 0;
     for (const cg::MeshHit& h : hits) {
         const glm::dvec3 q = h.origin + h.t * h.direction;
         const glm::dvec2 p(q.x, q.y);
@@ -84,10 +85,13 @@ TEST(Unit, Task2_LocateMatchesEmbree) {
         ASSERT_NEAR(at.weights.z, h.b2, 1e-5)
             << "gamma against Embree's: signed areas over the whole triangle's (§9.2)";
         ASSERT_NEAR(at.weights.x, b0, 1e-5) << "alpha against Embree's 1 - b1 - b2 (§9.2)";
+        worst = std::max({worst, std::fabs(at.weights.x - b0), std::fabs(at.weights.y - h.b1),
+                          std::fabs(at.weights.z - h.b2)});
         ++compared;
     }
     EXPECT_GT(compared, 2000) << "the fan covers most of the picture";
-    std::printf("  %d rays compared with Embree's barycentrics\n", compared);
+    std::printf("  %d rays compared with Embree's barycentrics: largest difference %.2g\n",
+                compared, worst);
 }
 
 // OpenImageIO's interppixel_NDC(s, t) reads the image with t down from the top row; Task 09.6's
