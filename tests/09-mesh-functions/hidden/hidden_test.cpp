@@ -106,3 +106,40 @@ TEST(Hidden, Task6_APyramidTextured) {
         std::string("a pyramid, each side with its own part of the texture (§9.5, §9.6). ") + kHint,
         cg::testing::labThresholds());
 }
+
+TEST(Hidden, Task2_AnotherMesh) {
+    // a square split into four triangles around an off-centre point, listed from the last
+    const PlanarMesh m{{{0, 0}, {3, 0}, {3, 2}, {0, 2}, {1.2, 0.7}},
+                       {{3, 4, 2}, {2, 4, 1}, {1, 4, 0}, {0, 4, 3}}};
+    std::vector<glm::dvec3> values;
+    for (glm::dvec2 q : m.positions)
+        values.push_back(glm::dvec3(0.5 * q.x - q.y, 2.0, q.x * 0.25));
+    cg::Rng rng(9903, 9);
+    for (int k = 0; k < 300; ++k) {
+        const glm::dvec2 p(3 * rng.uniformDouble(), 2 * rng.uniformDouble());
+        const std::optional<glm::dvec3> v = extend(m, values, p);
+        ASSERT_TRUE(v.has_value()) << kHint;
+        ASSERT_NEAR(v->x, 0.5 * p.x - p.y, 1e-12) << kHint;
+        ASSERT_NEAR(v->z, 0.25 * p.x, 1e-12) << kHint;
+    }
+    EXPECT_FALSE(extend(m, values, {3.5, 1}).has_value()) << kHint;
+}
+
+TEST(Hidden, Task4_OtherGridSize) {
+    const int n = 7;
+    const PlanarMesh g = triangulateGrid(n, Diagonal::Falling, ridge);
+    ASSERT_EQ(g.positions.size(), size_t((n + 1) * (n + 1))) << kHint;
+    ASSERT_EQ(g.triangles.size(), size_t(2 * n * n)) << kHint;
+    double total = 0;
+    for (const glm::ivec3& t : g.triangles) {
+        const double a = twiceArea(g.positions[size_t(t[0])], g.positions[size_t(t[1])],
+                                   g.positions[size_t(t[2])]);
+        ASSERT_GT(a, 0) << "counter-clockwise. " << kHint;
+        total += a / 2;
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12) << "the triangles tile the unit square. " << kHint;
+    // 1 at the first cell's lower-left and upper-right corners: cut falling, its centre is 0
+    std::vector<double> values(g.positions.size(), 0.0);
+    values[0] = values[size_t(n + 2)] = 1.0;
+    EXPECT_NEAR(gridValue(g, n, values, {0.5 / n, 0.5 / n}), 0.0, 1e-12) << kHint;
+}
