@@ -416,6 +416,21 @@ cg_add_lab(30-monte-carlo
     TEST_LIBS cg_chisquare
     PICTURE hemispheres.png)
 
+# Lab 31's tests hold the student's iterations against Eigen's direct solve of (I - rho F) B = E
+# (TEST_LIBS: header-only, so the rubric's reference_headers refuses it in a submission), and
+# its form factors against Howell's closed forms, written out in the tests.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/31-radiosity)
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+    cg_add_lab(31-radiosity
+        TITLE   "Radiosity: form factors by quadrature and by Lambert's contour integral, Jacobi and Gauss-Seidel"
+        HEADER  radiosity.h
+        STUDENT radiosity.cpp
+        GIVEN   box.cpp picture.cpp
+        LIBS    cg_mesh
+        TEST_LIBS Eigen3::Eigen
+        PICTURE box.png)
+endif()
+
 cg_add_lab(32-path-tracer
     TITLE   "A path tracer: next-event estimation, multiple importance sampling, Russian roulette"
     HEADER  path_tracer.h
