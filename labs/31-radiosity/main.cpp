@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
     SolveOptions solve;
     app.add_option("--tolerance", solve.tolerance,
                    "Stop when a sweep changes no B by more than this times the largest E")
-        ->check(numberIn(1e-15, 0.1, "tolerance"))
+        ->check(numberIn(1e-15, 0.1, ""))
         ->capture_default_str();
     std::string shadingName = "flat";
     app.add_option("--shading", shadingName, "flat (one colour per patch) or smooth (bilinear)")
@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--closed", box.closed, "Close the box with a white front wall");
     app.add_option("--grey", box.grey, "Every wall this reflectance instead of lab 32's colours")
-        ->check(numberIn(0.0, 0.9999, "reflectance"));
+        ->check(numberIn(0.0, 0.9999, ""));
 
     return cg::runMain(app, argc, argv, [&] {
         const Box scene = cornellBox(box); // checks the options before any task runs
