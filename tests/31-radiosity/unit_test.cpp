@@ -195,21 +195,25 @@ TEST(Unit, Task4_JacobiSweepsByHand) {
     const Toy toy;
     const Solution one = solveJacobi(toy.patches, toy.f, {0.0, 1});
     ASSERT_EQ(one.radiosity.size(), 3u);
+    const char* hint = "B_i = E_i + rho_i sum_j F_ij B_j with the previous sweep's B_j: emission "
+                       "added once, reflectance applied to the gathered light only (§31.10)";
+    ASSERT_NEAR(one.radiosity[1].x, 1.5, 1e-14) << hint;
+    ASSERT_NEAR(one.radiosity[2].x, 1.6, 1e-14)
+        << "after one sweep from B = E, B_2 = 0.8 (0.2 * 10 + 0.7 * 0) = 1.6"
+        << (std::abs(one.radiosity[2].x - 2.44) < 1e-9
+                ? ": 2.44 means it read this sweep's B_1 = 1.5: Jacobi updated in place (that is "
+                  "Gauss-Seidel; write the new B into a second array) (§31.10)"
+                : std::string(". ") + hint);
+    EXPECT_NEAR(one.radiosity[0].x, 10.0, 1e-14) << hint;
     EXPECT_EQ(one.sweeps, 1);
     EXPECT_FALSE(one.converged);
     ASSERT_EQ(one.changes.size(), 1u) << "one change recorded per sweep";
     EXPECT_NEAR(one.changes[0], 1.6, 1e-14) << "the largest change of the first sweep: 1.6";
-    const char* hint = "B_i = E_i + rho_i sum_j F_ij B_j with the previous sweep's B_j: emission "
-                       "added once, reflectance applied to the gathered light only (§31.10)";
-    EXPECT_NEAR(one.radiosity[0].x, 10.0, 1e-14) << hint;
-    EXPECT_NEAR(one.radiosity[1].x, 1.5, 1e-14) << hint;
-    EXPECT_NEAR(one.radiosity[2].x, 1.6, 1e-14) << hint;
     const Solution two = solveJacobi(toy.patches, toy.f, {0.0, 2});
     EXPECT_NEAR(two.radiosity[1].y, 1.9, 1e-14)
-        << "the second sweep reads only the first sweep's values (Jacobi: write the new B into "
-           "a second array). " << hint;
+        << "the second sweep reads only the first sweep's values. " << hint;
     EXPECT_NEAR(two.radiosity[2].z, 2.44, 1e-14)
-        << "B_2 reads the first sweep's B_1 = 1.5, not this sweep's: Jacobi updated in place is "
+        << "the second sweep reads only the first sweep's values: Jacobi updated in place is "
            "Gauss-Seidel (§31.10)";
 }
 
