@@ -428,6 +428,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/31-radiosity)
         GIVEN   box.cpp picture.cpp
         LIBS    cg_mesh
         TEST_LIBS Eigen3::Eigen
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST box.png --width 64 --height 64 --subdivisions 3
         PICTURE box.png)
 endif()
 

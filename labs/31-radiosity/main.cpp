@@ -6,11 +6,13 @@
 //   tools/labs run 31-radiosity -- --shading smooth       B interpolated across the patches
 //   tools/labs run 31-radiosity -- --solver jacobi        Jacobi instead of Gauss-Seidel
 //   tools/labs run 31-radiosity -- --grey 0.99 --closed   a closed grey box that reflects 99%
+//   tools/labs run 31-radiosity -- --window               look around the solved box
 //   tools/labs run 31-radiosity -- --study                study.csv, study_patches.png,
 //                                                         study_sweeps.png
 #include "box.h"
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/explorer.h"
 #include "cg/image.h"
 #include "cg/plot.h"
 #include "cg/progress.h"
@@ -23,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <imgui.h>
 #include <optional>
 #include <string>
 #include <vector>
@@ -214,7 +217,7 @@ int main(int argc, char** argv) {
     flags.width = 256;
     flags.height = 256;
     cg::addCommonFlags(app, flags,
-                       cg::kOut | cg::kWidth | cg::kHeight | cg::kStudy | cg::kQuiet);
+                       cg::kOut | cg::kWidth | cg::kHeight | cg::kWindow | cg::kStudy | cg::kQuiet);
     BoxOptions box;
     box.subdivisions = 6;
     app.add_option("--subdivisions", box.subdivisions, "Patches along each wall (n x n per wall)")
@@ -274,9 +277,31 @@ int main(int argc, char** argv) {
             const Solution s = solver(scene.patches, f, solve);
             std::printf("%s: %d sweeps, %s, %.3g s\n", solverName.c_str(), s.sweeps,
                         s.converged ? "converged" : "NOT converged", secondsSince(start));
-            const cg::Image image =
-                renderBox(scene, s.radiosity, flags.width, flags.height,
-                          shadingName == "smooth" ? Shading::Smooth : Shading::Flat);
+            int smooth = shadingName == "smooth";
+            cg::Image image = renderBox(scene, s.radiosity, flags.width, flags.height,
+                                        smooth ? Shading::Smooth : Shading::Flat);
+            if (flags.window) {
+                // Look around the solved box: turning the camera needs no new solve.
+                float yaw = 0, pitch = 0;
+                cg::runExplorer(
+                    "31-radiosity: box.png, live",
+                    [&] {
+                        image = renderBox(scene, s.radiosity, flags.width, flags.height,
+                                          smooth ? Shading::Smooth : Shading::Flat,
+                                          orbitCamera(yaw, pitch));
+                        return image;
+                    },
+                    [&] {
+                        bool changed = ImGui::RadioButton("flat", &smooth, 0);
+                        ImGui::SameLine();
+                        changed |= ImGui::RadioButton("smooth", &smooth, 1);
+                        ImGui::SetNextItemWidth(160);
+                        changed |= ImGui::SliderFloat("yaw", &yaw, -180.0f, 180.0f, "%.0f deg");
+                        ImGui::SetNextItemWidth(160);
+                        changed |= ImGui::SliderFloat("pitch", &pitch, -80.0f, 80.0f, "%.0f deg");
+                        return changed;
+                    });
+            }
             cg::saveImage(image, (out / "box.png").string());
             std::printf("wrote %s\n", (out / "box.png").c_str());
             for (Wall w : {Wall::Lamp, Wall::Floor, Wall::Ceiling, Wall::Back, Wall::Left,

@@ -72,12 +72,20 @@ cg::Image renderLampView(const Box& box, int width, int height) {
     return image;
 }
 
+cg::Camera orbitCamera(double yawDegrees, double pitchDegrees) {
+    cg::Camera c = boxCamera();
+    const double yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
+    const double d = glm::length(c.position - c.target);
+    c.position = c.target + d * glm::dvec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                                           std::cos(yaw) * std::cos(pitch));
+    return c;
+}
+
 cg::Image renderBox(const Box& box, const std::vector<glm::dvec3>& radiosity, int width,
-                    int height, Shading shading) {
+                    int height, Shading shading, const cg::Camera& camera) {
     if (radiosity.size() != box.patches.size())
         throw cg::InputError("renderBox: " + std::to_string(radiosity.size()) +
                              " radiosities for " + std::to_string(box.patches.size()) + " patches");
-    const cg::Camera camera = boxCamera();
     std::vector<int> patchOf; // per triangle
     const cg::TriMesh mesh = facingMesh(box, camera, patchOf);
     // Smooth: each corner the mean of the radiosities of its wall's patches that meet there (the

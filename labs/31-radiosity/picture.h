@@ -17,10 +17,15 @@ cg::Camera boxCamera();
 enum class Shading { Flat, Smooth };
 
 // Linear RGB radiance, W/(m^2 sr); saveImage encodes it as sRGB, the lamp clipped to white.
-// Patches facing away from the camera (a closed box's front wall) are left out. Throws
-// cg::InputError if radiosity does not have one value per patch.
+// Patches facing away from the camera (a closed box's front wall, or any wall seen from
+// outside) are left out. Throws cg::InputError if radiosity does not have one value per patch.
 cg::Image renderBox(const Box& box, const std::vector<glm::dvec3>& radiosity, int width,
-                    int height, Shading shading = Shading::Flat);
+                    int height, Shading shading = Shading::Flat,
+                    const cg::Camera& camera = boxCamera());
+
+// Lab 32's camera turned about the box's centre (0, 1, 0): yaw about the vertical, pitch up or
+// down, in degrees, at the same distance (the window's "look around").
+cg::Camera orbitCamera(double yawDegrees, double pitchDegrees);
 
 // Task 31.2's point-to-patch form factor from every point the camera sees to the lamp (the
 // lamp itself black), over the largest such value in the picture (so the brightest point is
