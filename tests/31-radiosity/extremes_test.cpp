@@ -20,7 +20,7 @@ TEST(Extremes, Task1_CoincidentPointsGiveZero) {
 }
 
 // Guards against: the point-to-point kernel's singularity. Two unit squares 1e-6 m apart
-// exchange almost everything (Howell's C-11: F = 1 - 2e-6 / ... close to 1); the midpoint rule
+// exchange almost everything (Howell's C-11: F = 1 to within a few 1e-6); the midpoint rule
 // on both sides sums kernels of about 1 / (pi 1e-12) and gives nonsense, far above 1. The
 // remedy this lab uses: the inner integral in closed form (Task 31.2), bounded by 1 at any
 // point; the result is finite and at most 1.
