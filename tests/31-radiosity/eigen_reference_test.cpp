@@ -118,7 +118,10 @@ TEST(Extremes, Task5_ReflectanceNearOne) {
             double q = 0;
             const std::vector<double> sums = rowSums(f);
             for (int i = 0; i < f.size; ++i) q = std::max(q, box.patches[size_t(i)].reflectance.x * sums[size_t(i)]);
-            ASSERT_LT(q, 1.0);
+            ASSERT_LT(q, 1.0) << "rho = " << rho << ": rho times a row sum of F is " << q
+                              << ", above 1: this box makes light, and no iteration converges; "
+                                 "check the closed box's row sums and reciprocity (Task 31.3) "
+                                 "(§31.10)";
             double error = 0;
             for (size_t i = 0; i < want.size(); ++i)
                 for (int c = 0; c < 3; ++c) error = std::max(error, std::abs(s->radiosity.at(i)[c] - want[i][c]));

@@ -126,11 +126,13 @@ TEST(Unit, Task3_ClosedBoxRowsSumToOne) {
     const FormFactors f = formFactorMatrix(box.patches, 4);
     ASSERT_EQ(f.size, int(box.patches.size()));
     const std::vector<double> sums = rowSums(f);
+    int shown = 0;
     for (size_t i = 0; i < sums.size(); ++i)
-        EXPECT_NEAR(sums[i], 1.0, 1e-2)
-            << "patch " << i << " (" << wallName(box.walls[i])
-            << "): in a closed box every row of F sums to 1; a row far off means a form factor "
-               "is missing its 1 / (2 pi) or F_ji came from F_ij without the area ratio (§31.10)";
+        if (!(std::abs(sums[i] - 1.0) <= 1e-2) && shown++ < 3)
+            ADD_FAILURE() << "patch " << i << " (" << wallName(box.walls[i]) << "): its row sums to "
+                          << sums[i] << "; in a closed box every row of F sums to 1 (to 1e-2): a "
+                             "row far off means a form factor is missing its 1 / (2 pi) or F_ji "
+                             "came from F_ij without the area ratio (§31.10)";
 }
 
 // Reciprocity, A_i F_ij = A_j F_ji, for every pair of the box's patches (whose areas differ: the
