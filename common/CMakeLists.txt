@@ -40,9 +40,9 @@ target_link_libraries(cg_raytrace PUBLIC cg PRIVATE embree)
 add_library(cg_eyeray STATIC src/eye_ray.cpp)
 target_link_libraries(cg_eyeray PUBLIC cg)
 
-# The mesh layer (cg/mesh.h): an indexed triangle mesh, its picture (through cg_raytrace) and
-# OBJ output, for the modelling labs.
-add_library(cg_mesh STATIC src/mesh.cpp)
+# The mesh layer (cg/mesh.h, cg/mesh_io.h): an indexed triangle mesh, its picture (through
+# cg_raytrace), OBJ and PLY files, for the modelling labs.
+add_library(cg_mesh STATIC src/mesh.cpp src/mesh_io.cpp)
 target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace cg_eyeray)
 
 # Border-mode indexing (cg/border.h), a library of its own: the labs after 18 link it; lab 18,

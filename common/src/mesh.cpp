@@ -141,6 +141,9 @@ struct MeshRays {
 
 Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& style) {
     const MeshRays view(mesh, camera, style.width, style.height, "renderMesh");
+    if (!style.markedEdges.empty() && style.markedEdges.size() != mesh.triangles.size())
+        throw InputError("renderMesh: markedEdges has " + std::to_string(style.markedEdges.size()) +
+                         " masks for " + std::to_string(mesh.triangles.size()) + " triangles");
     const Scene& scene = view.scene;
     const int w = style.width, h = style.height;
     const bool ortho = view.ortho;
@@ -159,7 +162,29 @@ Image renderMesh(const TriMesh& mesh, const Camera& camera, const MeshPicture& s
                     const double facing = glm::dot(n, -unitDir);
                     const glm::vec3 albedo = facing >= 0.0 ? style.front : style.back;
                     colour = albedo * float(0.15 + 0.85 * std::abs(facing));
-                    if (style.edges) {
+                    const Triangle& marked = scene.triangles[size_t(hit->triangle)];
+                    const unsigned marks = style.markedEdges.empty()
+                                               ? 0u
+                                               : style.markedEdges[size_t(hit->triangle)];
+                    bool isMarked = false;
+                    if (marks) {
+                        // As the edges below, one pixel either side instead of half of one.
+                        const double b[3] = {1.0 - hit->b1 - hit->b2, hit->b1, hit->b2};
+                        const double area2 = glm::length(
+                            glm::cross(marked.p[1] - marked.p[0], marked.p[2] - marked.p[0]));
+                        const double pixel = (ortho ? window : hit->t * window) / h;
+                        for (int i = 0; i < 3 && area2 > 0.0; ++i) {
+                            const double edge =
+                                glm::length(marked.p[(i + 2) % 3] - marked.p[(i + 1) % 3]);
+                            if ((marks & (1u << ((i + 1) % 3))) && edge > 0.0 &&
+                                b[i] * area2 / edge < pixel) {
+                                colour = style.markColour;
+                                isMarked = true;
+                                break;
+                            }
+                        }
+                    }
+                    if (style.edges && !isMarked) {
                         // Distance from the hit to each edge, in world units, against the size
                         // of a pixel at that depth: the distance to the edge opposite vertex
                         // i is its barycentric weight times that vertex's altitude.

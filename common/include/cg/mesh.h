@@ -52,6 +52,11 @@ struct MeshPicture {
     glm::vec3 background{1.0f, 1.0f, 1.0f};
     bool edges = true;                      // draw the edges (TriMesh::drawnEdges), one pixel wide
     glm::vec3 edgeColour{0.08f, 0.08f, 0.08f};
+    // Edges a lab marks (a boundary, an edge about to collapse), drawn two pixels wide in
+    // markColour whether or not `edges` is on: one mask per triangle as TriMesh::drawnEdges
+    // (bit k: corner k to k + 1). Empty: none.
+    std::vector<std::uint8_t> markedEdges;
+    glm::vec3 markColour{0.85f, 0.10f, 0.10f};
 };
 
 // Draws the mesh from `camera`: one ray per pixel centre (Embree, cg/raytrace.h), flat shading
