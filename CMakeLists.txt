@@ -171,6 +171,21 @@ cg_add_lab(03-durer
     HEADER  durer.h
     STUDENT durer.cpp
     PICTURE cube.png)
+# Lab 08's tests hold the student's boundaries, manifold checks, Euler characteristics, edge
+# collapses and swaps against OpenMesh's half-edge view of the same meshes (TEST_LIBS: the
+# student's file cannot link it); its files are read through cg_mesh (cg/mesh_io.h).
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/08-mesh-basics)
+    find_package(OpenMesh REQUIRED)
+    cg_add_lab(08-mesh-basics
+        TITLE   "Meshes: polyline boundaries, edge uses, boundary loops, manifold and orientation checks, edge collapse and swap"
+        HEADER  mesh_basics.h
+        STUDENT mesh_basics.cpp
+        GIVEN   pictures.cpp study.cpp
+        LIBS    cg_mesh
+        TEST_LIBS OpenMeshCore
+        PICTURE boundary.png)
+endif()
+
 cg_add_lab(10-transform2d
     TITLE   "Transformations in two dimensions: matrices, windowing, SVD, frames, normals"
     HEADER  transform2d.h

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 # One bad-input check of a lab's driver (cmake -P): runs DRIVER with --scene FILE (and ARGS)
 # into an empty folder and passes only if it exits 1 with exactly one line on stderr that
 # contains the expected words, and writes nothing. FILE's first lines (comments in its own
-# syntax, "//" or "#") say what to expect; "scene.json" in them stands for FILE's name:
+# syntax, "//", "#" or PLY's "comment") say what to expect; "scene.json" in them stands for FILE's name:
 #   // expect: scene.json:5: unknown key "radius"
 #   // args: --width 0            (optional; with --no-scene, FILE is not passed as --scene)
 #   // flag: --points              (optional; the flag that names FILE instead of --scene)
@@ -23,13 +23,13 @@ else()
     file(STRINGS "${FILE}" head LIMIT_COUNT 4)
 endif()
 foreach(line IN LISTS head)
-    if(line MATCHES "^(//|#) expect: (.*)$")
+    if(line MATCHES "^(//|#|comment) expect: (.*)$")
         set(expect "${CMAKE_MATCH_2}")
-    elseif(line MATCHES "^(//|#) args: (.*)$")
+    elseif(line MATCHES "^(//|#|comment) args: (.*)$")
         separate_arguments(args UNIX_COMMAND "${CMAKE_MATCH_2}")
-    elseif(line MATCHES "^(//|#) flag: (.*)$")
+    elseif(line MATCHES "^(//|#|comment) flag: (.*)$")
         set(flag "${CMAKE_MATCH_2}")
-    elseif(line MATCHES "^(//|#) env: (.*)$")
+    elseif(line MATCHES "^(//|#|comment) env: (.*)$")
         separate_arguments(env UNIX_COMMAND "${CMAKE_MATCH_2}")
         set(env "${CMAKE_COMMAND}" -E env ${env})
     endif()

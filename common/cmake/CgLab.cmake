@@ -261,7 +261,7 @@ function(cg_add_lab id)
     # refers to) are left alone.
     file(GLOB bad_inputs CONFIGURE_DEPENDS ${testdir}/bad/*)
     foreach(bad IN LISTS bad_inputs)
-        file(STRINGS ${bad} is_case LIMIT_INPUT 600 REGEX "^(//|#) expect: ")
+        file(STRINGS ${bad} is_case LIMIT_INPUT 600 REGEX "^(//|#|comment) expect: ")
         if(NOT is_case)
             continue()
         endif()

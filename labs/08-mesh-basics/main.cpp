@@ -1,0 +1,154 @@
+// Lab 08-mesh-basics driver (given): reads a mesh, draws its boundary, lists what is wrong with
+// a broken one, collapses and swaps edges with your Tasks 08.6 and 08.7, and draws a polyline's
+// boundary; with --study, measures the memory of three mesh structures against the time each
+// takes to find the boundary.
+//
+// clang-format off
+//   tools/labs run 08-mesh-basics                     out/08-mesh-basics/*.png: five pictures
+//   tools/labs run 08-mesh-basics -- --mesh labs/08-mesh-basics/data/sheet.ply
+//   tools/labs run 08-mesh-basics -- --keep 0.25      collapse until a quarter of the triangles are left
+//   tools/labs run 08-mesh-basics -- --study          also study.csv, study.png, study_sizes.png
+// clang-format on
+#include "cg/cli.h"
+#include "cg/error.h"
+#include "cg/mesh_io.h"
+#include "cg/task_survey.h"
+#include "mesh_basics.h"
+#include "pictures.h"
+#include "study.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace mb;
+
+namespace {
+
+// Calls each task once on a trivial input, so a run lists every unwritten task; the driver then
+// draws what the written tasks allow and names the rest.
+cg::TaskSurvey surveyMeshTasks() {
+    static const TriMesh one = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}, {}};
+    // clang-format off
+    return cg::TaskSurvey("08-mesh-basics", {
+        {"08.1", "the boundary of a polyline", [] { polylineBoundary(Polyline{}); }},
+        {"08.2", "edge uses", [] { edgeUses(one); }},
+        {"08.2", "boundary edges", [] { boundaryEdges(one); }},
+        {"08.3", "the Euler characteristic", [] { eulerCharacteristic(one); }},
+        {"08.3", "boundary loops", [] { boundaryLoops(one); }},
+        {"08.4", "the manifold checks", [] { checkMesh(one); }},
+        {"08.5", "triangle neighbours", [] { triangleNeighbours(one); }},
+        {"08.6", "the edge collapse", [] { TriMesh m = one; collapseEdge(m, 5, 6, {}); }},
+        {"08.7", "the edge swap", [] { TriMesh m = one; swapEdge(m, 5, 6); }},
+    });
+    // clang-format on
+}
+
+void describe(const std::string& name, const TriMesh& mesh, cg::TaskSurvey& tasks) {
+    tasks.attempt("the summary of " + name, [&] {
+        const int chi = eulerCharacteristic(mesh);
+        const std::size_t edges = edgeUses(mesh).size();
+        std::printf("%s: V = %zu, E = %zu, F = %zu, V - E + F = %d\n", name.c_str(),
+                    mesh.positions.size(), edges, mesh.triangles.size(), chi);
+    });
+    tasks.attempt("the checks of " + name, [&] {
+        const MeshReport r = checkMesh(mesh);
+        std::printf("  %s, %s: %zu non-manifold edges, %zu misoriented edges, %zu non-manifold "
+                    "vertices, %zu isolated vertices\n",
+                    r.manifold() ? "a manifold" : "not a manifold",
+                    r.oriented() ? "oriented" : "not oriented", r.nonmanifoldEdges.size(),
+                    r.misorientedEdges.size(), r.nonmanifoldVertices.size(),
+                    r.isolatedVertices.size());
+        if (!r.manifold()) return; // its loops are not defined
+        std::vector<std::vector<int>> loops = boundaryLoops(mesh);
+        std::printf("  %zu boundary loops", loops.size());
+        for (std::size_t k = 0; k < loops.size(); ++k)
+            std::printf("%s%zu", k ? ", " : " of ", loops[k].size());
+        std::printf("%s\n", loops.empty() ? "" : " edges");
+    });
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app("Meshes in 2D and 3D: boundaries, manifolds, edge collapse and swap (book "
+                 "chapter 8)",
+                 "08-mesh-basics");
+    cg::CommonFlags flags;
+    flags.width = kPictureSize;
+    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kStudy | cg::kQuiet);
+    const std::string data = CG_LAB_DATA_DIR;
+    std::string meshFile = data + "/blob.ply", brokenFile = data + "/broken.obj",
+                polylineFile = data + "/polyline.obj";
+    double keep = 0.5;
+    app.add_option("--mesh", meshFile, "The mesh to draw, simplify and swap (.obj or .ply)");
+    app.add_option("--checks", brokenFile, "The mesh whose faults checks.png shows (.obj or .ply)");
+    app.add_option("--polyline", polylineFile, "An OBJ file with 'l' lines, for polyline.png");
+    app.add_option("--keep", keep, "The share of the triangles collapsed.png keeps")
+        ->check(CLI::Range(0.01, 1.0));
+
+    return cg::runMain(app, argc, argv, [&] {
+        cg::TaskSurvey tasks = surveyMeshTasks();
+        // Every file is read and checked before anything is drawn.
+        const TriMesh mesh = cg::loadMesh(meshFile);
+        const TriMesh broken = cg::loadMesh(brokenFile);
+        const Polyline line = polylineFromFile(cg::readMeshFile(polylineFile), polylineFile);
+        if (mesh.triangles.empty()) throw cg::InputError(meshFile + ": no faces");
+        if (broken.triangles.empty()) throw cg::InputError(brokenFile + ": no faces");
+
+        const int size = flags.width;
+        const cg::Camera camera = meshCamera(mesh), brokenCamera = meshCamera(broken);
+        std::optional<cg::Canvas> polyline;
+        std::vector<std::pair<std::string, cg::Image>> pictures;
+        tasks.attempt("polyline.png", [&] { polyline = polylinePicture(line, polylineBoundary(line)); });
+        tasks.attempt("boundary.png", [&] {
+            pictures.emplace_back("boundary.png",
+                                  meshPicture(mesh, camera, boundaryEdges(mesh), size));
+        });
+        tasks.attempt("checks.png", [&] {
+            const MeshReport r = checkMesh(broken);
+            std::vector<glm::ivec2> faults = r.nonmanifoldEdges;
+            faults.insert(faults.end(), r.misorientedEdges.begin(), r.misorientedEdges.end());
+            pictures.emplace_back("checks.png", meshPicture(broken, brokenCamera, faults, size));
+        });
+        tasks.attempt("collapsed.png", [&] {
+            TriMesh simple = mesh;
+            const int n = simplify(simple, keep, flags.quiet);
+            if (!flags.quiet)
+                std::printf("collapsed %d edges: %zu triangles of %zu left\n", n,
+                            simple.triangles.size(), mesh.triangles.size());
+            pictures.emplace_back("collapsed.png",
+                                  sideBySide({meshPicture(mesh, camera, {}, size),
+                                              meshPicture(simple, camera, {}, size)}));
+        });
+        tasks.attempt("swapped.png", [&] {
+            TriMesh swapped = mesh;
+            const int n = swapToShorter(swapped);
+            if (!flags.quiet) std::printf("swapped %d edges for shorter ones\n", n);
+            pictures.emplace_back("swapped.png",
+                                  sideBySide({meshPicture(mesh, camera, {}, size),
+                                              meshPicture(swapped, camera, {}, size)}));
+        });
+
+        const fs::path out(flags.out);
+        fs::create_directories(out);
+        if (polyline) {
+            polyline->savePng((out / "polyline.png").string(), 4.0f);
+            if (!flags.quiet) std::printf("wrote %s\n", (out / "polyline.png").c_str());
+        }
+        for (const auto& [name, image] : pictures) {
+            cg::saveImage(image, (out / name).string());
+            if (!flags.quiet) std::printf("wrote %s\n", (out / name).c_str());
+        }
+        describe(fs::path(meshFile).filename().string(), mesh, tasks);
+        describe(fs::path(brokenFile).filename().string(), broken, tasks);
+        if (flags.study)
+            tasks.attempt("study.csv, study.png and study_sizes.png",
+                          [&] { runStudy(out, flags.quiet); });
+        tasks.finish(); // exit code 2 naming what is left, once the pictures are written
+    });
+}
