@@ -43,7 +43,7 @@ target_link_libraries(cg_eyeray PUBLIC cg)
 # The mesh layer (cg/mesh.h, cg/mesh_io.h): an indexed triangle mesh, its picture (through
 # cg_raytrace), OBJ and PLY files, for the modelling labs.
 add_library(cg_mesh STATIC src/mesh.cpp src/mesh_io.cpp)
-target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace cg_eyeray)
+target_link_libraries(cg_mesh PUBLIC cg PRIVATE cg_raytrace cg_eyeray tinyobjloader::tinyobjloader_double)
 
 # Border-mode indexing (cg/border.h), a library of its own: the labs after 18 link it; lab 18,
 # whose students write it (Task 18.1), links it into its tests only (TEST_LIBS), as a reference.

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     flags.width = kPictureSize;
     cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kStudy | cg::kQuiet);
     const std::string data = CG_LAB_DATA_DIR;
-    std::string meshFile = data + "/blob.ply", brokenFile = data + "/broken.obj",
+    std::string meshFile = data + "/sheet.ply", brokenFile = data + "/broken.obj",
                 polylineFile = data + "/polyline.obj";
     double keep = 0.5;
     app.add_option("--mesh", meshFile, "The mesh to draw, simplify and swap (.obj or .ply)");

@@ -43,7 +43,19 @@ cg::Canvas polylinePicture(const Polyline& line, const std::vector<int>& boundar
     return c;
 }
 
-cg::Camera meshCamera(const TriMesh& mesh) { return cg::frameMesh(mesh, {0.35, 1.2, 1.0}); }
+cg::Camera meshCamera(const TriMesh& mesh) {
+    // From the side the mesh is thinnest along (a sheet from above, a cut ball into its cut),
+    // tilted a little so that height shows.
+    glm::dvec3 lo, hi;
+    cg::meshBounds(mesh, lo, hi);
+    const glm::dvec3 size = hi - lo;
+    const int k = size.x <= size.y && size.x <= size.z ? 0 : size.y <= size.z ? 1 : 2;
+    glm::dvec3 direction(0.0);
+    direction[k] = 1.6;
+    direction[(k + 1) % 3] = 0.3;
+    direction[(k + 2) % 3] = -0.55;
+    return cg::frameMesh(mesh, direction);
+}
 
 cg::Image meshPicture(const TriMesh& mesh, const cg::Camera& camera,
                       const std::vector<glm::ivec2>& marked, int size) {

@@ -12,7 +12,7 @@
 
 namespace mb {
 
-constexpr int kPictureSize = 192; // pixels, the mesh pictures' side
+constexpr int kPictureSize = 256; // pixels, the mesh pictures' side
 
 // The file's "l" lines as a 1D mesh in the plane (x and y of each vertex; z is dropped).
 // Throws cg::InputError naming the file when it has no "l" line.
@@ -22,7 +22,8 @@ Polyline polylineFromFile(const cg::MeshFile& file, const std::string& path);
 // grey dot and the `boundary` vertices large red ones.
 cg::Canvas polylinePicture(const Polyline& line, const std::vector<int>& boundary);
 
-// The camera the pictures see a mesh from (cg::frameMesh from above and in front).
+// The camera the pictures see a mesh from: cg::frameMesh from the side the mesh's bounding box
+// is thinnest along, tilted.
 cg::Camera meshCamera(const TriMesh& mesh);
 
 // The mesh from `camera`, its edges in black and the `marked` ones (vertex pairs, either way

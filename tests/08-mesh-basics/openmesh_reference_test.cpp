@@ -20,7 +20,7 @@ using OmMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
 // silenced, the faces it refuses listed.
 std::vector<OmMesh::VertexHandle> build(const TriMesh& mesh, OmMesh& om, std::vector<int>& refused) {
     static const bool quiet = [] {
-        OpenMesh::omerr().disable();
+        omerr().disable();
         return true;
     }();
     (void)quiet;
