@@ -23,6 +23,7 @@ TriMesh holedSheet(int n) {
             m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
             m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
         }
+    m.triangles.shrink_to_fit();
     return m; // the vertices inside the hole stay, in no triangle: they cost memory too
 }
 
@@ -99,10 +100,11 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
         plot.add(std::to_string(mesh.triangles.size()) + " triangles: soup, indexed, adjacency", xs, ys);
         progress.advance();
     }
-    plot.setLegendCorner(cg::Corner::TopRight);
+    plot.setLegendCorner(cg::Corner::BottomLeft);
     cg::LogLogPlot sizesPlot("Finding the boundary: time against mesh size", "triangles",
                              "seconds (median of 3 runs)");
     for (const char* s : {"soup", "indexed", "adjacency"}) sizesPlot.add(s, tris[s], secs[s]);
+    sizesPlot.setLegendCorner(cg::Corner::BottomRight);
     csv.save((out / "study.csv").string());
     plot.savePng((out / "study.png").string(), 800, 560);
     sizesPlot.savePng((out / "study_sizes.png").string(), 800, 560);
