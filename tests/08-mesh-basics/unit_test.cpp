@@ -282,9 +282,10 @@ TEST(Unit, Task6_MatchesOpenMeshWithBoundary) {
             const OmEdit om = openMeshCollapse(mesh, a, b, to);
             ASSERT_EQ(r.done, om.ok)
                 << name << ", collapse " << b << " into " << a << ": "
-                << (r.done ? "done, but OpenMesh refuses it: the boundary counts as one more "
-                             "vertex in the link condition"
-                           : r.reason)
+                << (r.done ? "done, but OpenMesh refuses it"
+                           : "refused (" + r.reason + "), but OpenMesh collapses it")
+                << "; on a mesh with a boundary, the boundary counts as one more vertex in the "
+                   "link condition, joined to every boundary vertex"
                 << omHint("§8.3.5");
             if (r.done) {
                 EXPECT_EQ(shapes(mine), om.after) << name << ", collapse " << b << " into " << a << omHint("§8.3.5");

@@ -51,6 +51,13 @@ target_link_libraries(fuzz_scene PRIVATE fuzz_scene_lib)
 add_executable(fuzz_obj obj_fuzz.cpp)
 target_link_libraries(fuzz_obj PRIVATE fuzz_scene_lib)
 
+# The mesh files (common/src/mesh_io.cpp: OBJ and PLY), with tinyobjloader from
+# fuzz_scene_lib and mesh_stubs.cpp for the one mesh.cpp function the readers call.
+add_executable(fuzz_mesh mesh_fuzz.cpp mesh_stubs.cpp ${KIT}/common/src/mesh_io.cpp)
+target_include_directories(fuzz_mesh SYSTEM PRIVATE ${TINYOBJ_INCLUDE_DIR})
+target_compile_definitions(fuzz_mesh PRIVATE TINYOBJLOADER_USE_DOUBLE)
+target_link_libraries(fuzz_mesh PRIVATE fuzz_scene_lib)
+
 # The points file reader (common/src/points_file.cpp). Its writer calls plot.cpp (Cairo), which
 # is left out: stubs.cpp stands in for the one function it uses.
 add_library(fuzz_stubs OBJECT stubs.cpp)

@@ -17,7 +17,7 @@ set_tests_properties(fuzz.build PROPERTIES LABELS "fuzz;meta" FIXTURES_SETUP cg_
                      TIMEOUT 600 COST 800)
 # Inputs per target: a few seconds each on two cores (their rates differ twentyfold: the
 # scene and OBJ targets write each input to a file); the time cap only guards a slow machine.
-set(CG_FUZZ_RUNS durer=20000 points=30000 obj=6000 scene=6000)
+set(CG_FUZZ_RUNS durer=20000 points=30000 obj=6000 scene=6000 mesh=6000)
 foreach(entry IN LISTS CG_FUZZ_RUNS)
     string(REPLACE "=" ";" entry "${entry}")
     list(GET entry 0 target)
