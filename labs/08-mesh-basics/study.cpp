@@ -23,6 +23,7 @@ TriMesh holedSheet(int n) {
             m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
             m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
         }
+    m.positions.shrink_to_fit();
     m.triangles.shrink_to_fit();
     return m; // the vertices inside the hole stay, in no triangle: they cost memory too
 }
