@@ -335,14 +335,9 @@ TEST(Unit, Task7_MatchesOpenMesh) {
 // ---------------------------------------------------------------- images
 
 TEST(Images, Task2_Boundary) {
-    const TriMesh m = dataMesh("blob.ply");
-    cg::testing::expectMatchesReference("boundary", meshPicture(m, meshCamera(m), boundaryEdges(m)),
-                                        kPictureHint);
-}
-
-TEST(Images, Task2_SheetBoundary) {
+    // The program's boundary.png: sheet.ply's rim and its two holes' rims in red.
     const TriMesh m = dataMesh("sheet.ply");
-    cg::testing::expectMatchesReference("sheet", meshPicture(m, meshCamera(m), boundaryEdges(m)),
+    cg::testing::expectMatchesReference("boundary", meshPicture(m, meshCamera(m), boundaryEdges(m)),
                                         kPictureHint);
 }
 

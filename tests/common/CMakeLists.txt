@@ -2,7 +2,7 @@
 add_executable(cg_common_tests
     camera_test.cpp canvas_test.cpp cli_test.cpp compare_test.cpp error_test.cpp eye_ray_test.cpp
     image_test.cpp
-    mesh_test.cpp parallel_test.cpp plot_test.cpp point_editor_test.cpp progress_test.cpp
+    mesh_test.cpp mesh_io_test.cpp parallel_test.cpp plot_test.cpp point_editor_test.cpp progress_test.cpp
     raytrace_test.cpp rng_test.cpp scene_test.cpp signal_test.cpp spectrum_test.cpp stats_test.cpp
     timing_test.cpp todo_test.cpp)
 target_link_libraries(cg_common_tests PRIVATE cg cg_raytrace cg_mesh cg_border cg_eyeray cg_spectrum
