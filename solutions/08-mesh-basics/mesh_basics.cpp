@@ -63,9 +63,9 @@ std::vector<int> polylineBoundary(const Polyline& line) {
 std::vector<EdgeUse> edgeUses(const TriMesh& mesh) {
     std::vector<std::array<int, 3>> sides; // a < b, 1 when the side runs a -> b
     sides.reserve(3 * mesh.triangles.size());
-    for (const glm::ivec3& t : mesh.triangles)
+    for (const glm::ivec3& f : mesh.triangles)
         for (int k = 0; k < 3; ++k) {
-            const int i = t[k], j = t[(k + 1) % 3];
+            const int i = f[k], j = f[(k + 1) % 3];
             sides.push_back({std::min(i, j), std::max(i, j), i < j ? 1 : 0});
         }
     std::sort(sides.begin(), sides.end());
@@ -80,10 +80,12 @@ std::vector<EdgeUse> edgeUses(const TriMesh& mesh) {
 // Task 08.2 (§8.3.1): an edge one triangle uses, directed as that triangle runs.
 std::vector<glm::ivec2> boundaryEdges(const TriMesh& mesh) {
     std::vector<glm::ivec2> boundary;
-    for (const EdgeUse& e : edgeUses(mesh))
-        if (e.uses() == 1) boundary.push_back(e.forward ? glm::ivec2(e.a, e.b) : glm::ivec2(e.b, e.a));
-    std::sort(boundary.begin(), boundary.end(),
-              [](glm::ivec2 p, glm::ivec2 q) { return p.x != q.x ? p.x < q.x : p.y < q.y; });
+    for (const EdgeUse& edge : edgeUses(mesh))
+        if (edge.uses() == 1)
+            boundary.push_back(edge.forward ? glm::ivec2(edge.a, edge.b) : glm::ivec2(edge.b, edge.a));
+    std::sort(boundary.begin(), boundary.end(), [](const glm::ivec2& u, const glm::ivec2& w) {
+        return u.x < w.x || (u.x == w.x && u.y < w.y);
+    });
     return boundary;
 }
 
@@ -126,16 +128,16 @@ std::vector<std::vector<int>> boundaryLoops(const TriMesh& mesh) {
 // of its link, the graph of the far sides (x, y) of its triangles (v, x, y).
 MeshReport checkMesh(const TriMesh& mesh) {
     MeshReport report;
-    for (const EdgeUse& e : edgeUses(mesh)) {
-        if (e.uses() > 2)
-            report.nonmanifoldEdges.emplace_back(e.a, e.b);
-        else if (e.forward > 1 || e.backward > 1)
-            report.misorientedEdges.emplace_back(e.a, e.b);
+    for (const EdgeUse& edge : edgeUses(mesh)) {
+        if (edge.uses() > 2)
+            report.nonmanifoldEdges.emplace_back(edge.a, edge.b);
+        else if (edge.forward > 1 || edge.backward > 1)
+            report.misorientedEdges.emplace_back(edge.a, edge.b);
     }
     std::vector<std::vector<glm::ivec2>> link(mesh.positions.size());
-    for (const glm::ivec3& t : mesh.triangles)
+    for (const glm::ivec3& f : mesh.triangles)
         for (int k = 0; k < 3; ++k)
-            link[std::size_t(t[k])].emplace_back(t[(k + 1) % 3], t[(k + 2) % 3]);
+            link[std::size_t(f[k])].emplace_back(f[(k + 1) % 3], f[(k + 2) % 3]);
     for (std::size_t v = 0; v < link.size(); ++v) {
         if (link[v].empty()) {
             report.isolatedVertices.push_back(int(v));
@@ -163,10 +165,10 @@ MeshReport checkMesh(const TriMesh& mesh) {
 // joins their triangles.
 std::vector<glm::ivec3> triangleNeighbours(const TriMesh& mesh) {
     std::vector<std::array<int, 4>> sides; // a < b, triangle, corner
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (std::size_t face = 0; face < mesh.triangles.size(); ++face)
         for (int k = 0; k < 3; ++k) {
-            const int i = mesh.triangles[t][k], j = mesh.triangles[t][(k + 1) % 3];
-            sides.push_back({std::min(i, j), std::max(i, j), int(t), k});
+            const int i = mesh.triangles[face][k], j = mesh.triangles[face][(k + 1) % 3];
+            sides.push_back({std::min(i, j), std::max(i, j), int(face), k});
         }
     std::sort(sides.begin(), sides.end());
     std::vector<glm::ivec3> across(mesh.triangles.size(), glm::ivec3(-1));
@@ -189,19 +191,19 @@ EditResult collapseEdge(TriMesh& mesh, int a, int b, glm::dvec3 to) {
     if (a < 0 || b < 0 || a >= n || b >= n || a == b) return {false, "not an edge"};
     constexpr int kBoundary = -1;
     std::vector<int> opposite; // third corners of the edge's triangles, with repeats
-    for (const glm::ivec3& t : mesh.triangles)
-        if (has(t, a) && has(t, b)) opposite.push_back(t.x + t.y + t.z - a - b);
+    for (const glm::ivec3& f : mesh.triangles)
+        if (has(f, a) && has(f, b)) opposite.push_back(f.x + f.y + f.z - a - b);
     if (opposite.empty()) return {false, "not an edge"};
     // Each end's neighbours and link edges, the boundary included.
     std::map<std::pair<int, int>, int> uses;
-    for (const glm::ivec3& t : mesh.triangles)
+    for (const glm::ivec3& f : mesh.triangles)
         for (int k = 0; k < 3; ++k)
-            ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+            ++uses[std::minmax(f[k], f[(k + 1) % 3])];
     auto linkOf = [&](int v, std::vector<int>& ring, std::vector<std::pair<int, int>>& sides) {
-        for (const glm::ivec3& t : mesh.triangles)
+        for (const glm::ivec3& f : mesh.triangles)
             for (int k = 0; k < 3; ++k)
-                if (t[k] == v) {
-                    const int x = t[(k + 1) % 3], y = t[(k + 2) % 3];
+                if (f[k] == v) {
+                    const int x = f[(k + 1) % 3], y = f[(k + 2) % 3];
                     ring.push_back(x);
                     ring.push_back(y);
                     sides.push_back(std::minmax(x, y));
@@ -229,8 +231,8 @@ EditResult collapseEdge(TriMesh& mesh, int a, int b, glm::dvec3 to) {
     if (common != opposite || !commonSides.empty())
         return {false, "the link condition fails: the collapse would leave a non-manifold mesh"};
     // Fold: each remaining triangle at a or b keeps the side its normal points to.
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::ivec3 tri = mesh.triangles[t];
+    for (std::size_t face = 0; face < mesh.triangles.size(); ++face) {
+        const glm::ivec3 tri = mesh.triangles[face];
         if ((has(tri, a) && has(tri, b)) || !(has(tri, a) || has(tri, b))) continue;
         glm::dvec3 before[3], after[3];
         for (int k = 0; k < 3; ++k) {
@@ -240,7 +242,7 @@ EditResult collapseEdge(TriMesh& mesh, int a, int b, glm::dvec3 to) {
         const glm::dvec3 n0 = areaNormal(before[0], before[1], before[2]);
         const glm::dvec3 n1 = areaNormal(after[0], after[1], after[2]);
         if (!(glm::dot(n0, n1) > 0.0))
-            return {false, "triangle " + std::to_string(t) + " would fold over (or go flat)"};
+            return {false, "triangle " + std::to_string(face) + " would fold over (or go flat)"};
     }
     // The edit: move a, drop the edge's triangles, rename b to a, remove b.
     mesh.positions[std::size_t(a)] = to;
@@ -262,13 +264,13 @@ EditResult collapseEdge(TriMesh& mesh, int a, int b, glm::dvec3 to) {
 // Task 08.7 (§8.3.6): find the two triangles, check the new diagonal, replace them in place.
 EditResult swapEdge(TriMesh& mesh, int a, int b) {
     int first = -1, second = -1, uses = 0;
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::ivec3& tri = mesh.triangles[t];
+    for (std::size_t face = 0; face < mesh.triangles.size(); ++face) {
+        const glm::ivec3& tri = mesh.triangles[face];
         if (runs(tri, a, b) >= 0) {
-            first = first == -1 ? int(t) : -2;
+            first = first == -1 ? int(face) : -2;
             ++uses;
         } else if (runs(tri, b, a) >= 0) {
-            second = second == -1 ? int(t) : -2;
+            second = second == -1 ? int(face) : -2;
             ++uses;
         }
     }
@@ -277,8 +279,8 @@ EditResult swapEdge(TriMesh& mesh, int a, int b) {
     const glm::ivec3 t2 = mesh.triangles[std::size_t(second)];
     const int c = t1.x + t1.y + t1.z - a - b, d = t2.x + t2.y + t2.z - a - b;
     if (c == d) return {false, "c and d are already an edge"};
-    for (const glm::ivec3& t : mesh.triangles)
-        if (has(t, c) && has(t, d)) return {false, "c and d are already an edge"};
+    for (const glm::ivec3& f : mesh.triangles)
+        if (has(f, c) && has(f, d)) return {false, "c and d are already an edge"};
     const auto& p = mesh.positions;
     auto at = [&p](int v) { return p[std::size_t(v)]; };
     const glm::dvec3 n1 = areaNormal(at(a), at(b), at(c)), n2 = areaNormal(at(b), at(a), at(d));
