@@ -3025,7 +3025,7 @@ def main():
     c.add_argument("--seeds", type=int, default=20)
     fz = sub.add_parser("fuzz", **ih("instructors: a long libFuzzer session on one parser "
                         "(tests/fuzz/): tools/labs fuzz scene --minutes 10"))
-    fz.add_argument("target", choices=["durer", "scene", "obj", "points"])
+    fz.add_argument("target", choices=["durer", "scene", "obj", "points", "mesh"])
     fz.add_argument("--minutes", type=float, default=10)
     m = sub.add_parser("meta")  # used by CTest; not for people
     m.add_argument("kind", choices=sorted(META_KINDS))

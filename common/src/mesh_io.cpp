@@ -186,10 +186,24 @@ MeshFile readObj(const std::string& path) {
             file.polylines.push_back(line);
         }
     }
+    // The line check above has checked every index as written; tinyobjloader may still read a
+    // line its own way (a comment glued to the last index with no newline after it made an
+    // index of its own once, in fuzzing), so what it returns is checked too.
     for (const auto& face : faces)
         for (int i : face)
             if (i < 0 || std::size_t(i) >= positions.size())
                 throw InputError(path + ": a face names a vertex that does not exist");
+    for (const auto& line : file.polylines)
+        for (int i : line)
+            if (i < 0 || std::size_t(i) >= positions.size())
+                throw InputError(path + ": a line ('l') names a vertex that does not exist");
+    for (const auto& face : corners)
+        for (const tinyobj::index_t& c : face)
+            if ((c.texcoord_index >= 0 &&
+                 2 * std::size_t(c.texcoord_index) + 1 >= attrib.texcoords.size()) ||
+                (c.normal_index >= 0 && 3 * std::size_t(c.normal_index) + 2 >= attrib.normals.size()))
+                throw InputError(path + ": a face names a texture coordinate or normal that "
+                                        "does not exist");
     file.mesh = triangulatePolygons(std::move(positions), faces);
     // The corners' own data, fanned as triangulatePolygons fans: (0, k, k + 1).
     bool allUV = true, allN = true;
