@@ -183,6 +183,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/08-mesh-basics)
         GIVEN   pictures.cpp study.cpp
         LIBS    cg_mesh
         TEST_LIBS OpenMeshCore
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST boundary.png
         PICTURE boundary.png)
 endif()
 

@@ -8,15 +8,21 @@
 //   tools/labs run 08-mesh-basics -- --mesh labs/08-mesh-basics/data/sheet.ply
 //   tools/labs run 08-mesh-basics -- --keep 0.25      collapse until a quarter of the triangles are left
 //   tools/labs run 08-mesh-basics -- --study          also study.csv, study.png, study_sizes.png
+//   tools/labs run 08-mesh-basics -- --window         orbit the mesh, its boundary in red
 // clang-format on
 #include "cg/cli.h"
 #include "cg/error.h"
+#include "cg/gl_live.h"
 #include "cg/mesh_io.h"
 #include "cg/task_survey.h"
 #include "mesh_basics.h"
 #include "pictures.h"
 #include "study.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <imgui.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -46,6 +52,18 @@ cg::TaskSurvey surveyMeshTasks() {
         {"08.7", "the edge swap", [] { TriMesh m = one; swapEdge(m, 5, 6); }},
     });
     // clang-format on
+}
+
+// The camera turned about the mesh's centre: `turn` degrees about the world's up, then `tilt`
+// degrees over (the window's sliders; 0 and 0 is the pictures' camera).
+cg::Camera orbit(cg::Camera c, float turn, float tilt) {
+    const glm::dvec3 offset = c.position - c.target;
+    const glm::dvec3 side = glm::normalize(glm::cross(c.up, offset));
+    const glm::dmat4 r = glm::rotate(glm::dmat4(1.0), glm::radians(double(turn)), c.up) *
+                         glm::rotate(glm::dmat4(1.0), glm::radians(double(tilt)), side);
+    c.position = c.target + glm::dvec3(r * glm::dvec4(offset, 0.0));
+    c.up = glm::dvec3(r * glm::dvec4(c.up, 0.0));
+    return c;
 }
 
 void describe(const std::string& name, const TriMesh& mesh, cg::TaskSurvey& tasks) {
@@ -80,7 +98,7 @@ int main(int argc, char** argv) {
                  "08-mesh-basics");
     cg::CommonFlags flags;
     flags.width = kPictureSize;
-    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kStudy | cg::kQuiet);
+    cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kWindow | cg::kStudy | cg::kQuiet);
     const std::string data = CG_LAB_DATA_DIR;
     std::string meshFile = data + "/sheet.ply", brokenFile = data + "/broken.obj",
                 polylineFile = data + "/polyline.obj";
@@ -143,6 +161,32 @@ int main(int argc, char** argv) {
         for (const auto& [name, image] : pictures) {
             cg::saveImage(image, (out / name).string());
             if (!flags.quiet) std::printf("wrote %s\n", (out / name).c_str());
+        }
+        // The window: the mesh with its boundary (boundary.png at first), turned and tilted by two
+        // sliders, each frame drawn again through the framework's mesh picture.
+        const bool haveBoundary = std::any_of(pictures.begin(), pictures.end(),
+                                              [](const auto& p) { return p.first == "boundary.png"; });
+        if (flags.window && haveBoundary) {
+            const std::vector<glm::ivec2> boundary = boundaryEdges(mesh);
+            float turn = 0.0f, tilt = 0.0f; // degrees
+            cg::gl::runLiveWindow("08-mesh-basics: orbit the mesh", size, size, [&] {
+                cg::gl::LiveLab lab;
+                lab.draw = [&](const cg::gl::RenderTarget& target, const cg::gl::LiveInput&) {
+                    cg::gl::showImage(meshPicture(mesh, orbit(camera, turn, tilt), boundary, size),
+                                      target);
+                };
+                lab.controls = [&] {
+                    ImGui::SliderFloat("turn", &turn, -180.0f, 180.0f, "%.0f deg");
+                    ImGui::SliderFloat("tilt", &tilt, -80.0f, 80.0f, "%.0f deg");
+                };
+                lab.status = [&] {
+                    return std::to_string(mesh.triangles.size()) + " triangles, " +
+                           std::to_string(boundary.size()) + " boundary edges";
+                };
+                return lab;
+            });
+        } else if (flags.window) {
+            tasks.skip("the window", {"08.2"});
         }
         describe(fs::path(meshFile).filename().string(), mesh, tasks);
         describe(fs::path(brokenFile).filename().string(), broken, tasks);
