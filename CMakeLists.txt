@@ -409,6 +409,17 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/28-color)
         PICTURE chromaticity.png)
 endif()
 
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/29-light-transport)
+    # Boost.Math: the chi-square p-values of the scattering test (cg_chisquare), tests only.
+    cg_add_lab(29-light-transport
+        TITLE   "Light transport: the rendering equation on a sphere, its series of bounces, path tracing and Heckbert's path classes"
+        HEADER  light_transport.h
+        STUDENT light_transport.cpp
+        LIBS    cg_eyeray
+        TEST_LIBS cg_chisquare
+        PICTURE series.png)
+endif()
+
 cg_add_lab(30-monte-carlo
     TITLE   "Probability and Monte Carlo integration: estimators, importance sampling, mixtures"
     HEADER  monte_carlo.h
