@@ -64,7 +64,7 @@ cg::TaskSurvey surveyTasks() {
 // reported at its line before anything renders; compileHeckbert checks the rest.
 std::vector<std::string> readClasses(const std::string& file) {
     std::ifstream in(file);
-    if (!in) throw cg::InputError(file, 0, "cannot open the classes file");
+    if (!in) throw cg::InputError(file + ": cannot open the classes file");
     std::vector<std::string> patterns;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
@@ -93,7 +93,7 @@ std::vector<std::string> readClasses(const std::string& file) {
         if (patterns.size() == 8) throw cg::InputError(file, number, "at most 8 patterns");
         patterns.push_back(p);
     }
-    if (patterns.empty()) throw cg::InputError(file, 0, "no pattern in the classes file");
+    if (patterns.empty()) throw cg::InputError(file + ": no pattern in the classes file");
     return patterns;
 }
 
@@ -171,10 +171,13 @@ void printNumbers(const SphereScene& given, int paths, uint64_t seed, cg::TaskSu
                     "zone %.10g\n",
                     zones, sums.back()[zones - 1], sums.back()[0]);
         const double rho = s.albedo();
+        // The relative error of S_K is rho^K off the cap, rho^(K+1) where the whole wall glows.
         if (rho > 0)
-            std::printf("  bounces for a relative error below 1e-3: %d measured, %.0f predicted "
-                        "(rho^(K+1) < 1e-3 where the wall glows; rho^K off the cap)\n",
-                        bouncesFor(sums, 1e-3), std::ceil(std::log(1e-3) / std::log(rho)) - 1);
+            std::printf("  bounces for a relative error below 1e-3 in every zone: %d measured, "
+                        "%.0f predicted (rho^%s < 1e-3)\n",
+                        bouncesFor(sums, 1e-3),
+                        std::ceil(std::log(1e-3) / std::log(rho)) - (s.capZ <= -1 ? 1 : 0),
+                        s.capZ <= -1 ? "(K+1)" : "K");
     });
     tasks.attempt("the Monte Carlo estimates", [&] {
         for (const Probe& p : kProbes) {
@@ -234,9 +237,13 @@ void runStudy(const fs::path& out, uint64_t seed) {
         char name[64];
         std::snprintf(name, sizeof name, "series, rho = %g", rho);
         timePlot.add(name, seconds, errors);
-        bouncePlot.add(name, ks, errors);
+        const glm::vec3 colour = bouncePlot.add(name, ks, errors).colour;
+        // The prediction in the same colour, dashed, down to where rounding (1e-16) sets the floor.
+        std::vector<double> shownK, shownPrediction;
+        for (size_t i = 0; i < ks.size(); ++i)
+            if (predicted[i] >= 1e-16) shownK.push_back(ks[i]), shownPrediction.push_back(predicted[i]);
         std::snprintf(name, sizeof name, "rho^(K+1), rho = %g", rho);
-        bouncePlot.add(name, ks, predicted, true);
+        bouncePlot.add(name, shownK, shownPrediction, true).colour = colour;
         // The path tracer: relative RMSE over 12 seeds, at N = 16 .. 4096 paths (1024 at 0.999,
         // whose paths are a thousand bounces long).
         std::vector<double> mcErrors, mcSeconds;
@@ -266,6 +273,7 @@ void runStudy(const fs::path& out, uint64_t seed) {
     }
     timePlot.setLegendCorner(cg::Corner::BottomLeft);
     bouncePlot.setLegendCorner(cg::Corner::BottomLeft);
+    bouncePlot.setYDecades({-16, 0});
     csv.save((out / "study.csv").string());
     timePlot.savePng((out / "study.png").string(), 800, 560);
     bouncePlot.savePng((out / "bounces.png").string(), 800, 560);
