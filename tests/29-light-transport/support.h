@@ -2,8 +2,10 @@
 // the tests' own closed forms (written here again, not taken from the student's Task 29.2),
 // Monte Carlo estimates through the student's tracer, and their z-tests.
 #pragma once
+#include "cg/chi_square.h"
 #include "cg/testing.h"
 #include "light_transport.h"
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -78,6 +80,55 @@ inline void expectUnbiased(const cg::RunningStats& st, double exact, const std::
         return;
     }
     EXPECT_LT(std::abs(cg::zScore(st, exact)), kZBound) << describe(st, exact) << ". " << hint;
+}
+
+// The lab's chi-square tests together keep a 1% chance of a false alarm: Sidak's correction
+// gives each of the kChiSquareTests tests the significance 1 - 0.99^(1/kChiSquareTests).
+constexpr int kChiSquareTests = 2; // the scattering events, and one hidden
+inline double sidakSignificance() {
+    return cg::sidakSignificance(kChiSquareTests);
+}
+
+// Scatters n times at the south pole of s with roulette (incoming straight down), and sorts
+// the outcomes into cells: 'A', 'S', and 'D' in `slices` slices of z by `sectors` sectors of
+// azimuth of the point where the new ray meets the wall. A diffuse bounce from a point of a
+// sphere lands uniformly over its area (the kernel is the same for every pair of points), so
+// by Archimedes uniformly in z and in the azimuth. Expects the counts to fit the albedos.
+inline void expectScatterFits(const lt::SphereScene& s, int n, int slices, int sectors,
+                              uint64_t seed, const std::string& hint) {
+    const double R = s.radiusM, rhoD = s.diffuseAlbedo, rhoS = s.specularAlbedo;
+    const glm::dvec3 y(0, 0, -R), in(0, 0, -1);
+    const int cells = slices * sectors;
+    std::vector<double> observed(size_t(cells) + 2, 0.0), expected(size_t(cells) + 2, 0.0);
+    expected[0] = n * (1 - rhoD - rhoS);
+    expected[1] = n * rhoS;
+    for (int c = 0; c < cells; ++c)
+        expected[size_t(2 + c)] = n * rhoD / cells;
+    cg::Rng rng(seeded(seed), 4);
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec3 u(rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble());
+        const lt::Bounce b = lt::scatter(s, y, in, u, true);
+        if (b.event == 'A') {
+            observed[0] += 1;
+        } else if (b.event == 'S') {
+            observed[1] += 1;
+        } else {
+            ASSERT_EQ(b.event, 'D') << "events are 'D', 'S' or 'A'";
+            const glm::dvec3 hit = lt::wallHit(s, y, b.direction) / R;
+            const int slice = std::min(slices - 1, int((hit.z + 1) / 2 * slices));
+            double phi = std::atan2(hit.y, hit.x);
+            if (phi < 0) phi += 2 * kPi;
+            const int sector = std::min(sectors - 1, int(phi / (2 * kPi) * sectors));
+            observed[size_t(2 + slice * sectors + sector)] += 1;
+        }
+    }
+    const cg::ChiSquare chi = cg::chiSquare(observed, expected);
+    EXPECT_GT(chi.pValue, sidakSignificance())
+        << "chi-square " << chi.statistic << " with " << chi.degreesOfFreedom
+        << " degrees of freedom: p = " << chi.pValue << " < " << sidakSignificance()
+        << " (significance 0.01, Sidak-corrected). Absorbed " << observed[0] / n << " (want "
+        << 1 - rhoD - rhoS << "), mirror " << observed[1] / n << " (want " << rhoS << "). "
+        << hint;
 }
 
 // A scene: the sphere of radius R with a cap above capZ R, albedos rho_d and rho_s.

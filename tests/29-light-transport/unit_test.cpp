@@ -2,7 +2,6 @@
 // hand-made paths, std::regex and chi-square) and Images (the pictures rendered through the
 // student's tracer against converged references made by the solution). Extremes are in
 // extremes_test.cpp. Test names carry the task id (Task2_ = Task 29.2).
-#include "cg/chi_square.h"
 #include "cg/testing.h"
 #include "light_transport.h"
 #include "pictures.h"
@@ -210,47 +209,14 @@ TEST(Unit, Task4_MirrorDirection) {
         << "the mirror direction is d - 2 (d . n) n, n the inward normal (§29.5)";
 }
 
-// The event of a roulette bounce is D with probability rho_d, S with rho_s and A with 1 - rho;
-// a diffuse bounce from any wall point lands uniformly over the sphere's area (the kernel is
-// the same for every pair of points: cosine-weighted directions from one point of a sphere hit
-// every other point with the same density per area), so by Archimedes uniformly in z and in
-// the azimuth. Cells: 'A', 'S', and 'D' in 8 slices of z by 8 sectors of azimuth; 40000 bounces
-// from the south pole. Significance 0.01 for the lab's two chi-square tests (Sidak).
+// The event of a roulette bounce is D with probability rho_d, S with rho_s and A with 1 - rho,
+// and a diffuse bounce lands uniformly over the wall's area (support.h says why). 40000
+// bounces from the south pole into 66 cells: 'A', 'S', and 'D' in 8 slices of z by 8 sectors.
 TEST(Unit, Task4_ScatterChoosesEventsByAlbedo) {
-    const SphereScene s = scene(0.5, 0.55, 0.25);
-    const glm::dvec3 y(0, 0, -1), in(0, 0, -1);
-    const int n = 40000;
-    std::vector<double> observed(66, 0.0), expected(66, 0.0);
-    expected[0] = n * 0.2;
-    expected[1] = n * 0.25;
-    for (int c = 2; c < 66; ++c)
-        expected[size_t(c)] = n * 0.55 / 64;
-    cg::Rng rng(seeded(41), 4);
-    for (int i = 0; i < n; ++i) {
-        const glm::dvec3 u(rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble());
-        const Bounce b = scatter(s, y, in, u, true);
-        if (b.event == 'A') {
-            observed[0] += 1;
-        } else if (b.event == 'S') {
-            observed[1] += 1;
-        } else {
-            ASSERT_EQ(b.event, 'D') << "events are 'D', 'S' or 'A'";
-            const glm::dvec3 hit = wallHit(s, y, b.direction);
-            const int slice = std::min(7, int((hit.z + 1) / 2 * 8));
-            double phi = std::atan2(hit.y, hit.x);
-            if (phi < 0) phi += 2 * kPi;
-            const int sector = std::min(7, int(phi / (2 * kPi) * 8));
-            observed[size_t(2 + slice * 8 + sector)] += 1;
-        }
-    }
-    const cg::ChiSquare chi = cg::chiSquare(observed, expected);
-    const double alpha = cg::sidakSignificance(2);
-    EXPECT_GT(chi.pValue, alpha)
-        << "chi-square " << chi.statistic << " with " << chi.degreesOfFreedom
-        << " degrees of freedom: p = " << chi.pValue << " < " << alpha
-        << ". Absorbed " << observed[0] / n << " (want 0.2), mirror " << observed[1] / n
-        << " (want 0.25). With roulette u.x picks D below rho_d, S below rho_d + rho_s, else A; "
-           "the diffuse direction is cosineDirection about the inward normal (§29.5, §29.7)";
+    expectScatterFits(scene(0.5, 0.55, 0.25), 40000, 8, 8, 41,
+                      "With roulette u.x picks D below rho_d, S below rho_d + rho_s, else A; the "
+                      "diffuse direction is cosineDirection about the inward normal (§29.5, "
+                      "§29.7)");
 }
 
 // A hand-made path: throughputs 1, 0.5, 0.25 and emissions 2, 0, 4: 2 + 0 + 1 = 3.

@@ -70,6 +70,11 @@ TEST(Hidden, Task4_OtherScenesAndSeeds) {
                    wantPartialSum(s, wallHit(s, {0, 0, 0}, glm::normalize(-d)), 3), kHint);
 }
 
+// The scattering test at other albedos, radius, cells and seed.
+TEST(Hidden, Task4_ScatterAtOtherAlbedos) {
+    expectScatterFits(scene(0.5, 0.3, 0.6, 2.5), 30000, 6, 10, 4242, kHint);
+}
+
 // Other patterns against std::regex, and another furnace's classes.
 TEST(Hidden, Task5_OtherPatterns) {
     const char* patterns[] = {"L(DD|S)*E", "LS?D+S?E", "(LS|LD)E?", "L(D+S+)*E", "LSS*D*E"};
