@@ -417,6 +417,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/29-light-transport)
         STUDENT light_transport.cpp
         LIBS    cg_eyeray
         TEST_LIBS cg_chisquare
+        DRIVER_LIBS cg_viewer
+        WINDOW_TEST series.png --width 16 --spp 2
         PICTURE series.png)
 endif()
 

@@ -8,6 +8,7 @@
 //   tools/labs run 29-light-transport -- --mirror 0        no mirror: every number has a closed form
 //   tools/labs run 29-light-transport -- --classes my.txt  other path classes (one pattern a line)
 //   tools/labs run 29-light-transport -- --study           also study.csv, study.png, bounces.png
+//   tools/labs run 29-light-transport -- --window          watch series.png come in, tile by tile
 #include "cg/cli.h"
 #include "cg/error.h"
 #include "cg/image.h"
@@ -15,6 +16,7 @@
 #include "cg/plot.h"
 #include "cg/task_survey.h"
 #include "cg/timing.h"
+#include "cg/viewer.h"
 #include "light_transport.h"
 #include "pictures.h"
 
@@ -181,11 +183,14 @@ void printNumbers(const SphereScene& given, int paths, uint64_t seed, cg::TaskSu
     });
     tasks.attempt("the Monte Carlo estimates", [&] {
         for (const Probe& p : kProbes) {
-            const double exact = exactRadiance(s, s.radiusM * p.direction);
             const cg::RunningStats mc = estimateAt(s, p.direction, {}, paths, seed);
-            std::printf("  %s, %d paths with roulette: %.6g +- %.2g (z %+.2f against %.6g)\n",
-                        p.name, paths, mc.mean(), mc.standardError(), cg::zScore(mc, exact),
-                        exact);
+            std::printf("  %s, %d paths with roulette: %.6g +- %.2g", p.name, paths, mc.mean(),
+                        mc.standardError());
+            if (tasks.written({"29.2"})) {
+                const double exact = exactRadiance(s, s.radiusM * p.direction);
+                std::printf(" (z %+.2f against %.6g)", cg::zScore(mc, exact), exact);
+            }
+            std::printf("\n");
         }
     });
 }
@@ -290,7 +295,7 @@ int main(int argc, char** argv) {
     flags.width = 128;
     flags.spp = 64;
     cg::addCommonFlags(app, flags, cg::kOut | cg::kWidth | cg::kSpp | cg::kSeed | cg::kThreads |
-                                       cg::kStudy | cg::kQuiet);
+                                       cg::kWindow | cg::kStudy | cg::kQuiet);
     SphereScene scene = seriesScene();
     const auto fraction = [](double lo, double hi, bool openHi) {
         return CLI::Validator(
@@ -333,7 +338,20 @@ int main(int argc, char** argv) {
         // Make every picture before writing any.
         std::optional<cg::ImageEstimate> series, classes;
         tasks.attempt("series.png", [&] {
-            series = seriesPicture(scene, flags.width, flags.spp, flags.seed, flags.quiet);
+            if (!flags.window) {
+                series = seriesPicture(scene, flags.width, flags.spp, flags.seed, flags.quiet);
+                return;
+            }
+            cg::showWhileRendering(
+                "29-light-transport: series.png", int(kSeriesBounces.size()) * flags.width,
+                flags.width,
+                [&](cg::ViewerSink& sink) {
+                    sink.setTileCount(seriesTiles(flags.width));
+                    series = seriesPicture(scene, flags.width, flags.spp, flags.seed, flags.quiet,
+                                           [&](const cg::Image& strip, const cg::Tile& t) {
+                                               sink.tileDone(strip, t);
+                                           });
+                });
         });
         tasks.attempt("classes.png", [&] {
             SphereScene mirrored = scene;

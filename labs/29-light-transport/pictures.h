@@ -10,6 +10,7 @@
 #include "cg/rng.h"
 #include "cg/stats.h"
 #include "light_transport.h"
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,15 @@ struct PanelSpec {
     HeckbertMatcher only; // empty: every path's whole radiance (pathRadiance)
 };
 
+// Called with the picture so far and a tile just finished in it (for --window's viewer).
+using TileDone = std::function<void(const cg::Image& mean, const cg::Tile& tile)>;
+
 // A size x size render of the sphere through pictureCamera: per pixel, spp paths through
 // random points of the pixel (two numbers from the pixel's own generator, then the path's),
 // the mean of their radiance and the variance of that mean, times kExposure.
 inline cg::ImageEstimate renderPanel(const SphereScene& s, const PanelSpec& panel, int size,
-                                     int spp, uint64_t seed, cg::Progress* progress = nullptr) {
+                                     int spp, uint64_t seed, cg::Progress* progress = nullptr,
+                                     const TileDone& tileDone = nullptr) {
     const cg::Camera camera = pictureCamera(s);
     cg::ImageEstimate out{cg::Image(size, size), cg::Image(size, size)};
     cg::parallelTiles(
@@ -62,6 +67,7 @@ inline cg::ImageEstimate renderPanel(const SphereScene& s, const PanelSpec& pane
                     out.mean.setRgb(x, y, glm::vec3(float(stats.mean())));
                     out.variance.setRgb(x, y, glm::vec3(float(stats.varianceOfMean())));
                 }
+            if (tileDone) tileDone(out.mean, t);
         },
         progress);
     return out;
@@ -93,17 +99,31 @@ inline SphereScene seriesScene() {
 }
 inline const std::vector<int> kSeriesBounces = {0, 1, 2, 4, -1};
 
+// The number of tiles seriesPicture hands to tileDone.
+inline long seriesTiles(int size) {
+    return long(kSeriesBounces.size()) * ((size + 15) / 16) * ((size + 15) / 16);
+}
+
+// tileDone, if given, sees the whole strip so far and each finished tile's place in it.
 inline cg::ImageEstimate seriesPicture(const SphereScene& s, int size, int spp, uint64_t seed,
-                                       bool quiet = true) {
-    cg::Progress progress("series.png", long(kSeriesBounces.size()) * ((size + 15) / 16) *
-                                            ((size + 15) / 16),
-                          quiet);
+                                       bool quiet = true, const TileDone& tileDone = nullptr) {
+    cg::Progress progress("series.png", seriesTiles(size), quiet);
+    cg::Image shown(size * int(kSeriesBounces.size()), size);
     std::vector<cg::ImageEstimate> panels;
-    for (const int bounces : kSeriesBounces) {
+    for (size_t k = 0; k < kSeriesBounces.size(); ++k) {
         PanelSpec p;
-        p.options.maxBounces = bounces;
-        p.options.roulette = bounces < 0;
-        panels.push_back(renderPanel(s, p, size, spp, seed, &progress));
+        p.options.maxBounces = kSeriesBounces[k];
+        p.options.roulette = kSeriesBounces[k] < 0;
+        const int offset = int(k) * size;
+        TileDone intoStrip = nullptr;
+        if (tileDone)
+            intoStrip = [&](const cg::Image& panel, const cg::Tile& t) {
+                for (int y = t.y0; y < t.y1; ++y) // tiles are disjoint: no two threads meet here
+                    for (int x = t.x0; x < t.x1; ++x)
+                        shown.setRgb(offset + x, y, panel.rgb(x, y));
+                tileDone(shown, cg::Tile{offset + t.x0, t.y0, offset + t.x1, t.y1});
+            };
+        panels.push_back(renderPanel(s, p, size, spp, seed, &progress, intoStrip));
     }
     return strip(panels);
 }
