@@ -235,11 +235,11 @@ cg::TriMesh readMesh(const std::string& path) {
     }
     // An edge may have one triangle (the rim of an open mesh) or two; a third is a surface
     // this lab's lines are not defined on.
-    std::map<std::pair<int, int>, int> uses;
+    std::map<std::pair<int, int>, int> facesOnEdge;
     std::size_t f = 0;
     for (const glm::ivec3& t : m.triangles) {
         for (const auto& side : {std::minmax(t.x, t.y), std::minmax(t.y, t.z), std::minmax(t.z, t.x)})
-            if (++uses[side] == 3)
+            if (++facesOnEdge[side] == 3)
                 throw cg::InputError(path, lineOf(f),
                                      "a third triangle on one edge (the mesh is not a manifold)");
         ++f;
