@@ -106,11 +106,7 @@ void runStudy(const std::filesystem::path& out, bool quiet) {
                              "seconds (median of 3 runs)");
     for (const char* s : {"soup", "indexed", "adjacency"}) sizesPlot.add(s, tris[s], secs[s]);
     sizesPlot.setLegendCorner(cg::Corner::BottomRight);
-    csv.save((out / "study.csv").string());
-    plot.savePng((out / "study.png").string(), 800, 560);
-    sizesPlot.savePng((out / "study_sizes.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "study_sizes.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", plot}, {"study_sizes.png", sizesPlot}});
 }
 
 } // namespace mb

@@ -279,11 +279,7 @@ void runStudy(const fs::path& out, uint64_t seed) {
     timePlot.setLegendCorner(cg::Corner::BottomLeft);
     bouncePlot.setLegendCorner(cg::Corner::BottomLeft);
     bouncePlot.setYDecades({-16, 0});
-    csv.save((out / "study.csv").string());
-    timePlot.savePng((out / "study.png").string(), 800, 560);
-    bouncePlot.savePng((out / "bounces.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study.png").c_str(), (out / "bounces.png").c_str());
+    cg::saveStudy(out, csv, {{"study.png", timePlot}, {"bounces.png", bouncePlot}});
 }
 
 } // namespace

@@ -187,11 +187,7 @@ void runStudy(const fs::path& out, int quadrature, bool quiet) {
     }
     sweepsPlot.setYDecades({-16, 0});
     sweepsPlot.setLegendCorner(cg::Corner::BottomLeft);
-    csv.save((out / "study.csv").string());
-    patchesPlot.savePng((out / "study_patches.png").string(), 800, 560);
-    sweepsPlot.savePng((out / "study_sweeps.png").string(), 800, 560);
-    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "study.csv").c_str(),
-                (out / "study_patches.png").c_str(), (out / "study_sweeps.png").c_str());
+    cg::saveStudy(out, csv, {{"study_patches.png", patchesPlot}, {"study_sweeps.png", sweepsPlot}});
 }
 
 // A flag's number, checked as every reader checks one (cg/error.h), within [lo, hi].
