@@ -171,7 +171,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/09-mesh-functions)
         HEADER  mesh_functions.h
         STUDENT mesh_functions.cpp
         GIVEN   surfaces.cpp pictures.cpp
-        LIBS    cg_mesh tinyobjloader::tinyobjloader_double
+        LIBS    cg_mesh
         TEST_LIBS meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO
         DRIVER_LIBS cg_viewer
         WINDOW_TEST grid.png --width 64

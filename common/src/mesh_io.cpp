@@ -84,7 +84,7 @@ void checkObjIndex(const std::string& part, const std::string& corner, std::size
 
 // The check before tinyobjloader reads the file, which would read "nan" or "1.0x" as 0, skip a
 // face naming a vertex that does not exist or read it out of bounds, and say no line.
-void checkObj(const std::string& path) {
+void checkObj(const std::string& path, MeshNeeds needs) {
     static const std::set<std::string> known{"v", "vt", "vn", "f", "l", "o", "g", "s",
                                              "usemtl", "mtllib"};
     std::ifstream in(path, std::ios::binary);
@@ -125,9 +125,15 @@ void checkObj(const std::string& path) {
                 const std::string& c = w[k];
                 const std::size_t s1 = c.find('/');
                 checkObjIndex(c.substr(0, s1), c, v, "vertex", path, n);
+                const std::size_t s2 = s1 == std::string::npos ? s1 : c.find('/', s1 + 1);
+                const std::string t = s1 == std::string::npos
+                                          ? std::string()
+                                          : c.substr(s1 + 1, s2 == std::string::npos ? s2 : s2 - s1 - 1);
+                if (key == "f" && needs.textureCoordinates && t.empty())
+                    throw InputError(path, n,
+                                     "face corner " + std::to_string(k) + " ('" + shown(c) +
+                                         "') has no texture coordinate (i/t or i/t/n)");
                 if (s1 == std::string::npos) continue;
-                const std::size_t s2 = c.find('/', s1 + 1);
-                const std::string t = c.substr(s1 + 1, s2 == std::string::npos ? s2 : s2 - s1 - 1);
                 if (!t.empty()) checkObjIndex(t, c, vt, "texture coordinate", path, n);
                 if (s2 != std::string::npos) {
                     const std::string nn = c.substr(s2 + 1);
@@ -140,8 +146,8 @@ void checkObj(const std::string& path) {
     }
 }
 
-MeshFile readObj(const std::string& path) {
-    checkObj(path);
+MeshFile readObj(const std::string& path, MeshNeeds needs) {
+    checkObj(path, needs);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> ignored;
@@ -395,12 +401,22 @@ MeshFile readPly(const std::string& path) {
 
 } // namespace
 
-MeshFile readMeshFile(const std::string& path) {
+MeshFile readMeshFile(const std::string& path, MeshNeeds needs) {
     if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such mesh file");
     const std::string ext = lower(std::filesystem::path(path).extension().string());
-    if (ext == ".obj") return readObj(path);
-    if (ext == ".ply") return readPly(path);
-    throw InputError(path + ": not a mesh file this kit reads (.obj or .ply)");
+    MeshFile file;
+    if (ext == ".obj")
+        file = readObj(path, needs);
+    else if (ext == ".ply" && needs.textureCoordinates)
+        throw InputError(path + ": a PLY file carries no texture coordinates here; this needs "
+                                "an OBJ file with a 'vt' at every face corner");
+    else if (ext == ".ply")
+        file = readPly(path);
+    else
+        throw InputError(path + ": not a mesh file this kit reads (.obj or .ply)");
+    if (needs.textureCoordinates && file.mesh.triangles.empty())
+        throw InputError(path + ": no faces (a mesh needs 'f' lines)");
+    return file;
 }
 
 TriMesh loadMesh(const std::string& path) { return readMeshFile(path).mesh; }

@@ -1,14 +1,11 @@
 // Lab 09-mesh-functions: the given surfaces (surfaces.h says what each is).
 #include "surfaces.h"
 
-#include <charconv>
+#include <cg/mesh_io.h>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
+#include <map>
 #include <numbers>
-#include <set>
-#include <tiny_obj_loader.h>
 
 namespace meshfn {
 
@@ -24,117 +21,27 @@ const char* diagonalName(Diagonal d) {
     return "?";
 }
 
-namespace {
-
-// One face corner's index ("3", "-1"): 1-based among the `count` read so far, or negative,
-// counted back from the last. Returns the 0-based index; throws naming the line.
-int cornerIndex(const std::string& word, int count, const char* what, const char* plural,
-                int corner, const std::string& path, int line) {
-    int value = 0;
-    const char* end = word.data() + word.size();
-    const auto [ptr, ec] = std::from_chars(word.data(), end, value);
-    if (ec != std::errc() || ptr != end || value == 0)
-        throw cg::InputError(path, line,
-                             "face corner " + std::to_string(corner) + ": '" + word +
-                                 "' is not a " + what + " index (1, 2, ... or -1, -2, ...)");
-    const long index = value > 0 ? long(value) - 1 : long(count) + value;
-    if (index < 0 || index >= count)
-        throw cg::InputError(path, line,
-                             "face corner " + std::to_string(corner) + " names " + what + " " +
-                                 word + ", but the file has " + std::to_string(count) + " " +
-                                 (count == 1 ? std::string(what) : plural) + " before this line");
-    return int(index);
-}
-
-// Every line checked before tinyobjloader reads the file (it reads "nan" or a missing number as
-// 0, and an index out of range without a word): what it then reads is sound.
-void checkObjLines(const std::string& path) {
-    static const std::set<std::string> known{"v", "vt", "vn",     "f",     "o",
-                                             "g", "s",  "usemtl", "mtllib"};
-    std::ifstream in(path, std::ios::binary);
-    std::string text;
-    int vertices = 0, uvs = 0, normals = 0;
-    for (int n = 1; std::getline(in, text); ++n) {
-        if (!text.empty() && text.back() == '\r') text.pop_back();
-        const std::vector<std::string> w = cg::lineWords(text);
-        if (w.empty()) continue;
-        if (!known.count(w[0]))
-            throw cg::InputError(path, n,
-                                 "'" + w[0].substr(0, 20) +
-                                     "' is not an OBJ statement this lab reads (v, vt, vn, f, "
-                                     "o, g, s, usemtl, mtllib)");
-        if (w[0] == "v" || w[0] == "vt" || w[0] == "vn") {
-            const size_t want = w[0] == "vt" ? 2 : 3;
-            if (w.size() - 1 < want)
-                throw cg::InputError(path, n,
-                                     "'" + w[0] + "' needs " + std::to_string(want) +
-                                         " numbers, found " + std::to_string(w.size() - 1) +
-                                         " (is the file cut short?)");
-            for (size_t k = 1; k < w.size(); ++k)
-                cg::finiteNumber(w[k], path, n);
-            (w[0] == "v" ? vertices : w[0] == "vt" ? uvs : normals) += 1;
-        } else if (w[0] == "f") {
-            if (w.size() < 4)
-                throw cg::InputError(path, n,
-                                     "a face needs at least 3 corners, this one has " +
-                                         std::to_string(w.size() - 1) +
-                                         " (is the file cut short?)");
-            for (size_t k = 1; k < w.size(); ++k) {
-                const std::string& c = w[k];
-                const size_t s1 = c.find('/');
-                if (s1 == std::string::npos || s1 + 1 >= c.size() || c[s1 + 1] == '/')
-                    throw cg::InputError(path, n,
-                                         "face corner " + std::to_string(k) + " ('" + c +
-                                             "') has no texture coordinate: corners are v/vt "
-                                             "or v/vt/vn");
-                const size_t s2 = c.find('/', s1 + 1);
-                cornerIndex(c.substr(0, s1), vertices, "vertex", "vertices", int(k), path, n);
-                cornerIndex(
-                    c.substr(s1 + 1, s2 == std::string::npos ? std::string::npos : s2 - s1 - 1),
-                    uvs, "texture coordinate", "texture coordinates", int(k), path, n);
-                if (s2 != std::string::npos)
-                    cornerIndex(c.substr(s2 + 1), normals, "normal", "normals", int(k), path, n);
-            }
-        }
-    }
-}
-
-} // namespace
-
+// The file through the kit's reader (cg/mesh_io.h: every line checked, then tinyobjloader),
+// which gives each triangle corner its own uv; equal uvs become one entry, as a file that
+// wrote each once would have them.
 CornerMesh readCornerObj(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) throw cg::InputError(path + ": no such mesh file");
-    checkObjLines(path);
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> ignored;
-    std::string warn, err;
-    std::ifstream in(path);
-    if (!tinyobj::LoadObj(&attrib, &shapes, &ignored, &warn, &err, &in, nullptr, true))
-        throw cg::InputError(
-            path + ": " +
-            (err.empty() ? "not a readable OBJ file" : err.substr(0, err.find('\n'))));
+    const cg::MeshFile file = cg::readMeshFile(path, {.textureCoordinates = true});
+    if (!file.polylines.empty())
+        throw cg::InputError(path + ": has lines ('l'), which this lab does not read");
     CornerMesh m;
-    for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
-        m.positions.push_back({attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
-    for (size_t i = 0; i + 1 < attrib.texcoords.size(); i += 2)
-        m.uvs.push_back({attrib.texcoords[i], attrib.texcoords[i + 1]});
-    for (const glm::dvec3& p : m.positions)
-        for (int axis = 0; axis < 3; ++axis)
-            if (!std::isfinite(p[axis]))
-                throw cg::InputError(path + ": tinyobjloader read a vertex as not finite "
-                                            "(an exponent out of range?)");
-    for (const tinyobj::shape_t& shape : shapes)
-        for (size_t f = 0; f + 2 < shape.mesh.indices.size(); f += 3) {
-            glm::ivec3 p, t;
-            for (int k = 0; k < 3; ++k) {
-                p[k] = shape.mesh.indices[f + size_t(k)].vertex_index;
-                t[k] = shape.mesh.indices[f + size_t(k)].texcoord_index;
-            }
-            m.positionIndex.push_back(p);
-            m.uvIndex.push_back(t);
+    m.positions = file.mesh.positions;
+    m.positionIndex = file.mesh.triangles;
+    std::map<std::pair<double, double>, int> seen;
+    for (std::size_t t = 0; t < file.mesh.triangles.size(); ++t) {
+        glm::ivec3 uv;
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec2 c = file.cornerUVs[3 * t + std::size_t(k)];
+            const auto [it, added] = seen.try_emplace({c.x, c.y}, int(m.uvs.size()));
+            if (added) m.uvs.push_back(c);
+            uv[k] = it->second;
         }
-    if (m.positionIndex.empty())
-        throw cg::InputError(path + ": no faces (an OBJ mesh needs 'f' lines)");
+        m.uvIndex.push_back(uv);
+    }
     return m;
 }
 

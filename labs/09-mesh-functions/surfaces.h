@@ -1,7 +1,7 @@
 // Lab 09-mesh-functions: the given surfaces (read, not edited). A mesh with texture
-// coordinates from an OBJ file (tinyobjloader, after a check of every line that names the line
-// of a mistake), a cylinder with its seam, the texture the pictures use, and the smooth function
-// the grids and the study sample.
+// coordinates from an OBJ file (the kit's mesh reader, which checks every line before
+// tinyobjloader reads it), a cylinder with its seam, the texture the pictures use, and the
+// smooth function the grids and the study sample.
 #pragma once
 #include "mesh_functions.h"
 
@@ -11,11 +11,13 @@ namespace meshfn {
 
 const char* diagonalName(Diagonal d); // "rising", "falling", "adaptive"
 
-// An OBJ file's triangles with their texture coordinates: v (x y z), vt (u v) and f lines whose
-// corners are v/vt or v/vt/vn (1-based, or negative: counted back from the last), polygons cut
-// into fans. Throws cg::InputError naming the file and line: a number that is not finite, a
-// line cut short, a face of fewer than 3 corners, a corner without a texture coordinate, an
-// index out of range, a statement the lab does not read, a file with no faces.
+// An OBJ file's triangles with their texture coordinates, read by the kit's mesh reader
+// (cg::readMeshFile, cg/mesh_io.h): v (x y z), vt (u v) and f lines whose corners are v/vt or
+// v/vt/vn (1-based, or negative: counted back from the last), polygons cut into fans; equal
+// texture coordinates share one entry of uvs. Throws cg::InputError naming the file and line: a
+// number that is not finite, a line cut short, a face of fewer than 3 corners, a corner without
+// a texture coordinate, an index out of range, a statement no mesh file has; and naming the
+// file: no faces, or lines ('l'), which this lab does not read.
 CornerMesh readCornerObj(const std::string& path);
 
 // A cylinder of radius 1 around the y axis from y = -1 to 1, `around` columns of quads (each two

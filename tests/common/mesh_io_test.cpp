@@ -109,3 +109,21 @@ TEST(MeshIo, MarkedEdgesOfTheWrongLength) {
     cg::testing::expectRefused([&] { cg::renderMesh(m, cg::frameMesh(m), style); }, "markedEdges",
                                "two masks for one triangle");
 }
+
+TEST(MeshIo, WhatALabNeedsIsRefusedByLine) {
+    const cg::MeshNeeds uvs{.textureCoordinates = true};
+    const std::string some = write("some-uv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n"
+                                                  "f 1/1 2/1 3/1\nf 1/1 2 3/1\n");
+    EXPECT_TRUE(cg::readMeshFile(some).cornerUVs.empty()) << "without the need: no UVs, no error";
+    cg::testing::expectRefused([&] { cg::readMeshFile(some, uvs); },
+                               "some-uv.obj:6: face corner 2 ('2') has no texture coordinate",
+                               "a corner without vt");
+    const std::string none = write("no-face.obj", "v 0 0 0\nvt 0 0\n");
+    cg::testing::expectRefused([&] { cg::readMeshFile(none, uvs); }, "no-face.obj: no faces",
+                               "a file without faces");
+    const std::string ply = write("uv.ply", std::string(kPlyHead) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    cg::testing::expectRefused([&] { cg::readMeshFile(ply, uvs); },
+                               "uv.ply: a PLY file carries no texture coordinates", "PLY");
+    EXPECT_EQ(cg::readMeshFile(write("ok.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n"),
+                               uvs).cornerUVs.size(), 3u);
+}

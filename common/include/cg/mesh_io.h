@@ -33,7 +33,14 @@ struct MeshFile {
 // read). PLY: "format ascii 1.0", an element "vertex" with float properties x, y, z, an
 // element "face" with a list property vertex_indices (or vertex_index), other elements and
 // properties read and skipped. Throws cg::InputError("file:line: why").
-MeshFile readMeshFile(const std::string& path);
+//
+// What a lab needs beyond positions and faces, refused with the line that lacks it:
+// textureCoordinates, a "vt" at every face corner (so an OBJ file; PLY carries none here), and
+// at least one face.
+struct MeshNeeds {
+    bool textureCoordinates = false;
+};
+MeshFile readMeshFile(const std::string& path, MeshNeeds needs = {});
 
 // readMeshFile(path).mesh.
 TriMesh loadMesh(const std::string& path);
