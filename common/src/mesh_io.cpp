@@ -84,13 +84,15 @@ void checkObjIndex(const std::string& part, const std::string& corner, std::size
 
 // The check before tinyobjloader reads the file, which would read "nan" or "1.0x" as 0, skip a
 // face naming a vertex that does not exist or read it out of bounds, and say no line.
-void checkObj(const std::string& path, MeshNeeds needs) {
+// Returns the line of each face.
+std::vector<int> checkObj(const std::string& path, MeshNeeds needs) {
     static const std::set<std::string> known{"v", "vt", "vn", "f", "l", "o", "g", "s",
                                              "usemtl", "mtllib"};
     std::ifstream in(path, std::ios::binary);
     LineReader lines(in);
     std::string text;
     std::size_t v = 0, vt = 0, vn = 0;
+    std::vector<int> faceLines;
     while (lines.next(text)) {
         const int n = lines.number();
         const std::vector<std::string> w = lineWords(text);
@@ -115,6 +117,7 @@ void checkObj(const std::string& path, MeshNeeds needs) {
             for (std::size_t k = 1; k < w.size(); ++k) finiteNumber(w[k], path, n);
             (key == "v" ? v : key == "vt" ? vt : vn) += 1;
         } else if (key == "f" || key == "l") {
+            if (key == "f") faceLines.push_back(n);
             const std::size_t least = key == "f" ? 3 : 2;
             if (args < least)
                 throw InputError(path, n,
@@ -144,10 +147,11 @@ void checkObj(const std::string& path, MeshNeeds needs) {
             }
         }
     }
+    return faceLines;
 }
 
 MeshFile readObj(const std::string& path, MeshNeeds needs) {
-    checkObj(path, needs);
+    const std::vector<int> faceLines = checkObj(path, needs);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> ignored;
@@ -233,6 +237,10 @@ MeshFile readObj(const std::string& path, MeshNeeds needs) {
         }
     if (!allUV) file.cornerUVs.clear();
     if (!allN) file.cornerNormals.clear();
+    if (faceLines.size() != faces.size())
+        throw InputError(path + ": tinyobjloader read " + std::to_string(faces.size()) +
+                         " faces from " + std::to_string(faceLines.size()) + " 'f' lines");
+    file.faceLine = faceLines;
     return file;
 }
 
@@ -310,6 +318,7 @@ MeshFile readPly(const std::string& path) {
 
     std::vector<glm::dvec3> positions;
     std::vector<std::vector<int>> faces;
+    std::vector<int> faceLines;
     bool haveVertices = false, haveFaces = false;
     for (const PlyElement& e : elements) {
         int xyz[3] = {-1, -1, -1}, indices = -1;
@@ -384,6 +393,7 @@ MeshFile readPly(const std::string& path) {
                     throw InputError(path, n,
                                      "a face needs 3 or more vertices, found " + std::to_string(face.size()));
                 faces.push_back(face);
+                faceLines.push_back(n);
             }
         }
     }
@@ -394,6 +404,7 @@ MeshFile readPly(const std::string& path) {
     if (!haveFaces) throw InputError(path + ": no face element");
     MeshFile file;
     file.mesh = triangulatePolygons(std::move(positions), faces);
+    file.faceLine = faceLines;
     for (std::size_t f = 0; f < faces.size(); ++f)
         for (std::size_t k = 1; k + 1 < faces[f].size(); ++k) file.faceOfTriangle.push_back(int(f));
     return file;
@@ -414,8 +425,9 @@ MeshFile readMeshFile(const std::string& path, MeshNeeds needs) {
         file = readPly(path);
     else
         throw InputError(path + ": not a mesh file this kit reads (.obj or .ply)");
-    if (needs.textureCoordinates && file.mesh.triangles.empty())
-        throw InputError(path + ": no faces (a mesh needs 'f' lines)");
+    if ((needs.faces || needs.textureCoordinates) && file.mesh.triangles.empty())
+        throw InputError(path + (ext == ".obj" ? ": no faces (an OBJ mesh needs 'f' lines)"
+                                               : ": no faces (its face element has none)"));
     return file;
 }
 

@@ -2,13 +2,11 @@
 #include "surfaces.h"
 
 #include "cg/error.h"
-#include "cg/scene.h"
+#include "cg/mesh_io.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
@@ -179,56 +177,26 @@ std::vector<glm::dvec2> vaseProfile() {
     return p;
 }
 
-namespace {
-
-// The line of each "f" line of an OBJ file, once per triangle it makes (a face of k corners is
-// k - 2 triangles, fanned as the loader fans them), so that a problem names its line; and a face
-// that names a vertex the file does not have is refused here with its line.
-std::vector<int> faceLines(const std::string& path) {
-    std::ifstream in(path);
-    std::vector<std::vector<std::string>> lines;
-    for (std::string line; std::getline(in, line);)
-        lines.push_back(cg::lineWords(line));
-    long vertices = 0;
-    for (const auto& w : lines)
-        vertices += !w.empty() && w[0] == "v";
-    std::vector<int> out;
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-        const auto& w = lines[k];
-        if (w.empty() || w[0] != "f") continue;
-        for (std::size_t c = 1; c < w.size(); ++c) {
-            const long i = std::strtol(w[c].c_str(), nullptr, 10); // the index before any '/'
-            if (i == 0 || i > vertices || i < -vertices)
-                throw cg::InputError(path, int(k + 1),
-                                     "face corner '" + w[c] + "' names no vertex (the file has " +
-                                         std::to_string(vertices) + ")");
-        }
-        for (std::size_t t = 3; t < w.size(); ++t)
-            out.push_back(int(k + 1));
-    }
-    return out;
-}
-
-} // namespace
-
+// The kit's reader (cg/mesh_io.h) checks the file line by line; corners at one position are
+// then welded into one vertex, and each problem names the line of its face.
 cg::TriMesh readMesh(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) throw cg::InputError(path + ": no such mesh file");
-    const std::vector<int> lines = faceLines(path);
-    const std::vector<cg::Triangle> corners = cg::loadObj(path);
-    auto lineOf = [&](std::size_t f) { return f < lines.size() ? lines[f] : 0; };
+    const cg::MeshFile file = cg::readMeshFile(path, {.faces = true});
+    auto lineOf = [&](std::size_t t) { return file.faceLine[std::size_t(file.faceOfTriangle[t])]; };
     cg::TriMesh m;
     std::map<std::tuple<double, double, double>, int> index;
-    for (const cg::Triangle& t : corners) {
+    for (std::size_t f = 0; f < file.mesh.triangles.size(); ++f) {
+        const glm::ivec3 corners = file.mesh.triangles[f];
         glm::ivec3 tri;
+        glm::dvec3 p[3];
         for (int k = 0; k < 3; ++k) {
-            const auto key = std::make_tuple(t.p[k].x, t.p[k].y, t.p[k].z);
+            p[k] = file.mesh.positions[std::size_t(corners[k])];
+            const auto key = std::make_tuple(p[k].x, p[k].y, p[k].z);
             auto [it, added] = index.try_emplace(key, int(m.positions.size()));
-            if (added) m.positions.push_back(t.p[k]);
+            if (added) m.positions.push_back(p[k]);
             tri[k] = it->second;
         }
-        const std::size_t f = m.triangles.size();
         if (tri.x == tri.y || tri.y == tri.z || tri.z == tri.x ||
-            glm::length(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0])) == 0)
+            glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) == 0)
             throw cg::InputError(path, lineOf(f),
                                  "the triangle is degenerate (its corners are on one line)");
         m.triangles.push_back(tri);

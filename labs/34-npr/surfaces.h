@@ -44,8 +44,8 @@ cg::TriMesh lathe(const std::vector<glm::dvec2>& profile, int slices);
 // The vase of data/vase.obj: lathe(vaseProfile(), 48).
 std::vector<glm::dvec2> vaseProfile();
 
-// Reads an OBJ file (tinyobjloader, through cg::loadObj) as an indexed mesh: corners at the
-// same position are one vertex. Throws cg::InputError naming the file (and line where there is
+// Reads an OBJ or PLY file (the kit's reader, cg::readMeshFile) as an indexed mesh: corners at
+// the same position are one vertex. Throws cg::InputError naming the file (and line where there is
 // one) for a malformed file, and for a mesh whose lines this lab cannot draw: an edge shared by
 // three or more triangles, or a degenerate triangle.
 cg::TriMesh readMesh(const std::string& path);

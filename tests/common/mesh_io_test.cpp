@@ -46,6 +46,7 @@ TEST(MeshIo, ObjKeepsWhatItIsGiven) {
     EXPECT_EQ(f.mesh.triangles[2], glm::ivec3(0, 1, 2)) << "negative indices count back";
     EXPECT_EQ(f.mesh.drawnEdges, (std::vector<std::uint8_t>{3, 6, 7})) << "the diagonal is not drawn";
     EXPECT_EQ(f.faceOfTriangle, (std::vector<int>{0, 0, 1}));
+    EXPECT_EQ(f.faceLine, (std::vector<int>{11, 12})) << "the line each face is written on";
     ASSERT_EQ(f.cornerUVs.size(), 9u);
     EXPECT_EQ(f.cornerUVs[4], glm::dvec2(1, 1)) << "triangle 1's corner 1 is the quad's corner 2";
     ASSERT_EQ(f.cornerNormals.size(), 9u);
@@ -66,6 +67,7 @@ TEST(MeshIo, PlyWithOtherPropertiesAndElements) {
     EXPECT_EQ(m.positions[2], glm::dvec3(1, 1, 0.5)) << "x, y and z found among other properties";
     ASSERT_EQ(m.triangles.size(), 2u);
     EXPECT_EQ(m.triangles[1], glm::ivec3(0, 2, 3));
+    EXPECT_EQ(cg::readMeshFile(path).faceLine, std::vector<int>{20}) << "the face's own line";
 }
 
 TEST(MeshIo, PlyRoundTrip) {

@@ -25,6 +25,7 @@ struct MeshFile {
     std::vector<glm::dvec3> cornerNormals; // OBJ "vn" of each triangle corner (as written)
     std::vector<std::vector<int>> polylines; // OBJ "l" lines: vertex indices (0-based)
     std::vector<int> faceOfTriangle;         // which face of the file each triangle came from
+    std::vector<int> faceLine;               // the line of the file each face is written on
 };
 
 // By the extension (.obj or .ply, any case). OBJ: v (x y z, an optional w or r g b), vt, vn,
@@ -34,10 +35,11 @@ struct MeshFile {
 // element "face" with a list property vertex_indices (or vertex_index), other elements and
 // properties read and skipped. Throws cg::InputError("file:line: why").
 //
-// What a lab needs beyond positions and faces, refused with the line that lacks it:
-// textureCoordinates, a "vt" at every face corner (so an OBJ file; PLY carries none here), and
-// at least one face.
+// What a lab cannot do without, refused when missing: faces, at least one; textureCoordinates,
+// a "vt" at every face corner (refused by the line that lacks one; so an OBJ file, since PLY
+// carries none here), and faces too.
 struct MeshNeeds {
+    bool faces = false;
     bool textureCoordinates = false;
 };
 MeshFile readMeshFile(const std::string& path, MeshNeeds needs = {});
