@@ -64,31 +64,43 @@ TEST(Extremes, Task2_PointOnAnEdgeLine) {
     EXPECT_NEAR(inPlane, 0.0, 1e-15) << "a point in the patch's plane sees it edge-on";
 }
 
+namespace {
+// Each check below runs once per solver, under that solver's task (Jacobi 31.4, Gauss-Seidel
+// 31.5), so neither task's points wait on the other's code.
+
 // Guards against: a stopping test that divides by the largest emission. Without any light
 // the radiosity is 0 everywhere, reached at once.
-TEST(Extremes, Task4_NoLightConvergesAtOnce) {
+void expectNoLightConvergesAtOnce(const char* name, Solver solve) {
     Box box = cornellBox({2});
     box.patches[0].emission = glm::dvec3(0.0);
     const FormFactors f = formFactorMatrix(box.patches, 2);
-    for (const auto& [name, solve] :
-         bothSolvers()) {
-        const Solution s = solve(box.patches, f, {1e-6, 100});
-        EXPECT_TRUE(s.converged) << name << ": no light, nothing to iterate";
-        EXPECT_EQ(s.sweeps, 1) << name;
-        for (const glm::dvec3& b : s.radiosity) ASSERT_EQ(b, glm::dvec3(0.0)) << name;
-    }
+    const Solution s = solve(box.patches, f, {1e-6, 100});
+    EXPECT_TRUE(s.converged) << name << ": no light, nothing to iterate";
+    EXPECT_EQ(s.sweeps, 1) << name;
+    for (const glm::dvec3& b : s.radiosity) ASSERT_EQ(b, glm::dvec3(0.0)) << name;
 }
 
 // Guards against: claiming convergence that was not reached. At rho = 0.999 five sweeps are far
 // from enough: converged is false, and five sweeps are made and recorded.
-TEST(Extremes, Task4_StopsUnconvergedAtMaxSweeps) {
+void expectStopsUnconvergedAtMaxSweeps(const char* name, Solver solve) {
     const Box box = cornellBox({2, true, 0.999});
     const FormFactors f = formFactorMatrix(box.patches, 2);
-    for (const auto& [name, solve] :
-         bothSolvers()) {
-        const Solution s = solve(box.patches, f, {1e-6, 5});
-        EXPECT_FALSE(s.converged) << name << " claims convergence after 5 sweeps at rho = 0.999";
-        EXPECT_EQ(s.sweeps, 5) << name;
-        EXPECT_EQ(s.changes.size(), 5u) << name;
-    }
+    const Solution s = solve(box.patches, f, {1e-6, 5});
+    EXPECT_FALSE(s.converged) << name << " claims convergence after 5 sweeps at rho = 0.999";
+    EXPECT_EQ(s.sweeps, 5) << name;
+    EXPECT_EQ(s.changes.size(), 5u) << name;
+}
+} // namespace
+
+TEST(Extremes, Task4_NoLightConvergesAtOnce) {
+    expectNoLightConvergesAtOnce("Jacobi", solveJacobi);
+}
+TEST(Extremes, Task5_NoLightConvergesAtOnce) {
+    expectNoLightConvergesAtOnce("Gauss-Seidel", solveGaussSeidel);
+}
+TEST(Extremes, Task4_StopsUnconvergedAtMaxSweeps) {
+    expectStopsUnconvergedAtMaxSweeps("Jacobi", solveJacobi);
+}
+TEST(Extremes, Task5_StopsUnconvergedAtMaxSweeps) {
+    expectStopsUnconvergedAtMaxSweeps("Gauss-Seidel", solveGaussSeidel);
 }

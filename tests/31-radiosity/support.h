@@ -173,11 +173,6 @@ inline PatchEstimate estimatePatch(const Box& box, int start, int walks, cg::Rng
 }
 
 using Solver = Solution (*)(const std::vector<Patch>&, const FormFactors&, const SolveOptions&);
-// The two solvers by name, for tests that hold both to the same behaviour.
-inline std::vector<std::pair<const char*, Solver>> bothSolvers() {
-    return {{"Jacobi", solveJacobi}, {"Gauss-Seidel", solveGaussSeidel}};
-}
-
 // Every row of F summed.
 inline std::vector<double> rowSums(const FormFactors& f) {
     std::vector<double> sums(size_t(f.size), 0.0);

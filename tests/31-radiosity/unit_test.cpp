@@ -235,23 +235,27 @@ TEST(Unit, Task5_GaussSeidelSweepByHand) {
         << "sweep (1.6 means stale values, that is Jacobi) (§31.10)";
 }
 
-// Both stop at the first sweep whose largest change is within tolerance * max E, and not before.
-TEST(Unit, Task4_StopsAtTheTolerance) {
+namespace {
+// A solver stops at the first sweep whose largest change is within tolerance * max E, and not
+// before. Each solver has its own test, under its own task, so neither task's points wait on
+// the other's code.
+void expectStopsAtTheTolerance(const char* name, Solver solve) {
     const Box box = cornellBox({2});
     const FormFactors f = formFactorMatrix(box.patches, 2);
     const double scale = box.patches[0].emission.x; // the lamp's red, the largest E
-    for (const auto& [name, solve] :
-         bothSolvers()) {
-        const Solution s = solve(box.patches, f, {1e-6, 1000});
-        ASSERT_TRUE(s.converged) << name;
-        ASSERT_EQ(int(s.changes.size()), s.sweeps) << name << ": one change per sweep";
-        EXPECT_LE(s.changes.back(), 1e-6 * scale) << name;
-        if (s.sweeps > 1) {
-            EXPECT_GT(s.changes[s.sweeps - 2], 1e-6 * scale)
-                << name << ": stop at the first sweep within the tolerance, not later";
-        }
+    const Solution s = solve(box.patches, f, {1e-6, 1000});
+    ASSERT_TRUE(s.converged) << name;
+    ASSERT_EQ(int(s.changes.size()), s.sweeps) << name << ": one change per sweep";
+    EXPECT_LE(s.changes.back(), 1e-6 * scale) << name;
+    if (s.sweeps > 1) {
+        EXPECT_GT(s.changes[s.sweeps - 2], 1e-6 * scale)
+            << name << ": stop at the first sweep within the tolerance, not later";
     }
 }
+} // namespace
+
+TEST(Unit, Task4_StopsAtTheTolerance) { expectStopsAtTheTolerance("Jacobi", solveJacobi); }
+TEST(Unit, Task5_StopsAtTheTolerance) { expectStopsAtTheTolerance("Gauss-Seidel", solveGaussSeidel); }
 
 // Gauss-Seidel needs fewer sweeps than Jacobi on the box (its matrix is nonnegative and its
 // Jacobi iteration converges: the Stein-Rosenberg theorem), about half here.
