@@ -823,6 +823,11 @@ def longest_shared_run(codes, below=4096):
     return lo, where
 
 
+# Packages the labs install that Ubuntu 22.04 (Gradescope's default image) does not have;
+# packages.ubuntu.com lists each from 24.04 on.
+NEWER_THAN_UBUNTU_2204 = {"libopenmesh-dev"}
+
+
 def cmd_gradescope(args):
     import zipfile
     lab = find_lab(args.lab)
@@ -881,6 +886,13 @@ def cmd_gradescope(args):
                     z.writestr(info, fh.read(), zipfile.ZIP_DEFLATED)
     say(f"wrote {zpath} ({zpath.stat().st_size // 1024} KiB): upload it as the assignment's "
         "autograder; students submit their " + ", ".join(lab["student"]))
+    # Gradescope's default image is Ubuntu 22.04, which lacks some of the labs' packages.
+    listed = ROOT / "labs" / lab["id"] / "packages.txt"
+    wanted = [w.split("#")[0].strip() for w in listed.read_text().splitlines()] if listed.exists() else []
+    late = sorted(p for p in wanted if p in NEWER_THAN_UBUNTU_2204)
+    if late:
+        say("choose Gradescope's Ubuntu 24.04 base image for this assignment: Ubuntu 22.04 does "
+            "not package " + ", ".join(late))
 
 
 def cmd_refs(args):
