@@ -101,9 +101,9 @@ struct EditResult {
 // position is removed (indices above b shift down by one). Refused, with a reason containing:
 //   "not an edge"      no triangle has both a and b;
 //   "link condition"   the vertices joined to both a and b are not just the third corners of
-//                      the edge's triangles, or a triangle other than those joins the two
-//                      (the result would not be a manifold); the boundary counts as one more
-//                      vertex, joined to every boundary vertex;
+//                      the edge's triangles, or an edge of a's link is in b's link (the result
+//                      would not be a manifold); the boundary counts as one more vertex,
+//                      joined to every boundary vertex;
 //   "fold"             a remaining triangle would turn over or become flat at `to` (its normal
 //                      would not point the way it did).
 // An edit leaves mesh.drawnEdges empty (every edge drawn).

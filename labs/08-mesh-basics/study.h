@@ -5,8 +5,9 @@
 //   indexed    positions once, triangles as indices (cg::TriMesh): your boundaryEdges;
 //   adjacency  indexed plus each triangle's three neighbours (your triangleNeighbours, built
 //              before the clock starts): the boundary is the sides with no neighbour.
-// On sheets with a hole from 512 to 131072 triangles; writes study.csv, study.png (time per
-// triangle against bytes per triangle) and study_sizes.png (time against triangles).
+// On sheets of 16 x 16 to 256 x 256 cells with a hole, 360 to 93984 triangles; writes
+// study.csv, study.png (time per triangle against bytes per triangle) and study_sizes.png (time
+// against triangles).
 #pragma once
 #include "mesh_basics.h"
 

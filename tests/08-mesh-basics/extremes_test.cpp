@@ -153,7 +153,8 @@ TEST(Extremes, Task6_ManyCollapsesKeepAManifold) {
     const MeshReport r = checkMesh(m);
     EXPECT_TRUE(r.manifold() && r.oriented()) << "the link condition keeps a manifold (§8.3.5)";
     EXPECT_EQ(eulerCharacteristic(m), chi) << "a collapse keeps V - E + F: one vertex, three "
-                                              "edges and two triangles go (§8.3.5)";
+                                              "edges and two triangles go (inside; one vertex, "
+                                              "two edges and one triangle at the rim) (§8.3.5)";
     EXPECT_EQ(int(boundaryLoops(m).size()), loops) << "no hole closes or opens";
 }
 
