@@ -25,8 +25,8 @@ namespace meshfn {
 // area of the whole triangle, so that p = alpha a + beta b + gamma c and the weights sum to 1.
 // Outside the triangle a weight is negative. A point exactly on an edge has weight exactly 0
 // for the opposite vertex; at a vertex the weights are exactly (1, 0, 0) in some order.
-// Throws cg::InputError for a triangle of zero area (exactly 0: a sliver of any positive area,
-// however small, has weights).
+// Throws cg::InputError, its message containing "zero area", for a triangle of zero area
+// (exactly 0: a sliver of any positive area, however small, has weights).
 glm::dvec3 barycentricWeights(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c);
 
 // ---------------------------------------------------------------- Task 09.2 (§9.2, §9.3)
@@ -48,7 +48,7 @@ Location locate(const PlanarMesh& mesh, glm::dvec2 p);
 
 // The piecewise-linear extension of the vertex values (one per position) to p: the values of
 // p's triangle's corners weighted by p's weights; empty outside the mesh. Throws
-// cg::InputError when there is not one value per position.
+// cg::InputError, its message containing "values", when there is not one value per position.
 std::optional<glm::dvec3> extend(const PlanarMesh& mesh, const std::vector<glm::dvec3>& values,
                                  glm::dvec2 p);
 
@@ -87,7 +87,7 @@ const char* diagonalName(Diagonal d); // "rising", "falling", "adaptive"
 // (i, j), 0 <= i, j <= n, is at (i / n, j / n) with index j (n + 1) + i; cell (i, j) (its
 // lower-left corner is vertex (i, j)) is cell k = j n + i, and its triangles are 2k and 2k + 1.
 // f is only read for Diagonal::Adaptive, at the cell's four corners and its centre. Throws
-// cg::InputError for n < 1.
+// cg::InputError for n < 1, its message naming n ("n = 0" for n = 0).
 PlanarMesh triangulateGrid(int n, Diagonal diagonal, const std::function<double(glm::dvec2)>& f);
 
 // ---------------------------------------------------------------- Task 09.5 (§9.5)
@@ -112,7 +112,8 @@ struct TexturedMesh {
 // One vertex per distinct (position index, uv index) pair, numbered in the order the pairs
 // first appear, triangle by triangle and corner by corner: a position on a seam becomes as
 // many vertices as it has texture coordinates, each keeping its own. Throws cg::InputError
-// when the two index lists differ in length or an index is out of range.
+// when the two index lists differ in length (its message containing "uvs") or an index is out
+// of range (containing "out of range").
 TexturedMesh splitSeams(const CornerMesh& mesh);
 
 // ---------------------------------------------------------------- Task 09.6 (§9.6)
@@ -124,6 +125,7 @@ glm::dvec2 textureCoordinate(const TexturedMesh& mesh, int triangle, double b1, 
 // Bilinear texture lookup, repeating: u runs across the image and v up it (v = 0 is the bottom
 // edge of the bottom row, OBJ's convention), texel (i, j) (row j from the top) has its centre at
 // u = (i + 1/2) / w, v = 1 - (j + 1/2) / h, and coordinates outside [0, 1) wrap around.
+// Throws cg::InputError, its message containing "empty", for a texture without texels.
 glm::vec3 sampleTexture(const cg::Image& texture, glm::dvec2 uv);
 
 } // namespace meshfn

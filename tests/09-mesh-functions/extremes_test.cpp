@@ -9,7 +9,7 @@ using cg::testing::expectRefused;
 // ---------------------------------------------------------------- Task 09.1
 
 // Guards against: an absolute tolerance on the area ("< 1e-9 is degenerate"). A sliver whose
-// area is 1e-12 of its bounding box (the unit square), its corners exact binary fractions, so
+// area is 2^-41, about 4.5e-13 of its bounding box (the unit square), its corners exact binary fractions, so
 // that every cross product is exact: p, halfway from the long edge's midpoint to c, has weights
 // exactly (1/4, 1/4, 1/2).
 TEST(Extremes, Task1_SliverOfArea1e12OfItsBox) {
@@ -19,7 +19,7 @@ TEST(Extremes, Task1_SliverOfArea1e12OfItsBox) {
     try {
         w = barycentricWeights(p, a, b, c);
     } catch (const cg::InputError& e) {
-        FAIL() << "a sliver of area 4.5e-13 (1e-12 of its box) refused (" << e.what()
+        FAIL() << "a sliver of area 4.5e-13 (of its box, the unit square) refused (" << e.what()
                << "): an absolute tolerance on the area? Only exactly zero area has no weights "
                   "(§9.2)";
     }
