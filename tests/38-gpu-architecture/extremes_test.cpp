@@ -24,7 +24,6 @@ void expectLab15(const std::string& stem, std::vector<int> tiles) {
 // Guards against: a shared edge through pixel centres owned by both triangles or by neither (a
 // fill rule missing or reversed), in a whole mesh at one depth.
 TEST(Extremes, Task1_SharedEdgesOwnedOnce) {
-    expectLab15("shared-edges", {2, 8, 16});
     const Scene s = loadScene(testsPath("scenes/shared-edges.txt"));
     const std::vector<TriangleSetup> t = setupAll(s.triangles);
     int twice = 0;
@@ -65,7 +64,6 @@ TEST(Extremes, Task2_TriangleSpanningEveryTile) {
             << "tile " << k
             << " lacks the backdrop, which covers the whole screen: bin by the "
                "pixel box clamped to the screen, every tile from first to last (§38.8.2)";
-    expectLab15("spanning", {2, 8, 64});
 }
 
 // Guards against: a triangle wholly off the screen (or of zero area) binned anyway (or into a
@@ -79,6 +77,18 @@ TEST(Extremes, Task2_OffScreenAndEmptyInNoBin) {
 }
 
 // ---------------------------------------------------------------- Task 38.3
+
+// The two scenes of Tasks 38.1 and 38.2's extremes through the whole tiled rasterizer, held to
+// lab 15's picture. They are Task 38.3's, the last task they need: a student who has written
+// 38.1 and 38.2 keeps those tasks' points while 38.3 is still to do.
+
+// Guards against: a mesh's shared edges owned twice or never once the tiles cut them (a tile
+// that tests the fill rule against its own corner instead of the pixel's centre).
+TEST(Extremes, Task3_SharedEdgesAsLab15) { expectLab15("shared-edges", {2, 8, 16}); }
+
+// Guards against: a triangle that spans every tile drawn in some tiles only, or twice at the
+// tiles' seams.
+TEST(Extremes, Task3_SpanningAsLab15) { expectLab15("spanning", {2, 8, 64}); }
 
 // Guards against: lanes outside a 1x1 screen written (out of bounds), or not counted as
 // helpers: the one quad has three lanes off the screen.
