@@ -322,13 +322,17 @@ TEST(Unit, Task6_NoLightFromBelow) {
 }
 
 // ---------------------------------------------------------------- Images
+//
+// The scene's pictures need the BSDF (14.3), the lights (14.5) and the shading (14.6): they are
+// Task 14.6's checks, the last task they need, so that 14.3's and 14.5's points never wait on
+// a later task. The banding picture needs 14.1 and 14.2 only.
 
 TEST(Images, Task6_AllLights) {
     cg::testing::expectMatchesReference("lights", lightsPicture(dataLights("lights.txt")),
                                         kPictureHint);
 }
 
-TEST(Images, Task5_OmniLight) {
+TEST(Images, Task6_OmniLight) {
     cg::testing::expectMatchesReference(
         "omni", lightsPicture(ofKind(dataLights("lights.txt"), LightKind::Omni)),
         std::string("The warm light alone, up on the left: bright near it, fading with the "
@@ -336,7 +340,7 @@ TEST(Images, Task5_OmniLight) {
             kPictureHint);
 }
 
-TEST(Images, Task5_SpotLight) {
+TEST(Images, Task6_SpotLight) {
     cg::testing::expectMatchesReference(
         "spot", lightsPicture(ofKind(dataLights("lights.txt"), LightKind::Spot)),
         std::string("The spot alone: a sharp-edged pool of light, 18 degrees around its axis, "
@@ -344,7 +348,7 @@ TEST(Images, Task5_SpotLight) {
             kPictureHint);
 }
 
-TEST(Images, Task5_DirectionalLight) {
+TEST(Images, Task6_DirectionalLight) {
     cg::testing::expectMatchesReference(
         "directional", lightsPicture(ofKind(dataLights("lights.txt"), LightKind::Directional)),
         std::string("The bluish sun alone: the floor evenly lit, front to back. ") + kPictureHint);
@@ -352,7 +356,7 @@ TEST(Images, Task5_DirectionalLight) {
 
 // The same lights on a nearly matte sphere and on a sharp one: the normalization keeps the
 // sharp highlight small and bright.
-TEST(Images, Task3_HighlightsBySmoothness) {
+TEST(Images, Task6_HighlightsBySmoothness) {
     const std::vector<PointLight> lights = dataLights("lights.txt");
     cg::testing::expectMatchesReference("smoothness-4", lightsPicture(lights, 4),
                                         std::string("s = 4: a broad, dim sheen. ") + kPictureHint);
