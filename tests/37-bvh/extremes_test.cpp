@@ -32,6 +32,54 @@ std::vector<Ray> raysDownTheGrid(int n) {
     return rays;
 }
 
+// The cases every structure meets, each run for one structure so that it counts for that
+// structure's task (the grid 37.5, the BVH 37.7, the kd-tree 37.8) and waits on no later one.
+
+// A wall of squares at z = 0 on whole numbers, rays straight down its corners and edges, in the
+// planes of every box face and cell wall there (the slab test of Task 37.2, inside a structure).
+void raysAlongFaces(Structure s) {
+    expectAllAgree(flatGrid(6), raysDownTheGrid(6),
+                   "rays down the corners and edges of a flat grid (in face planes)", {s});
+}
+
+// One triangle larger than the scene among small ones: its box is the root's, and the structure
+// must still separate the rest.
+void oneHugeAmongTiny(Structure s) {
+    Triangles t = randomTriangles(2000, 0.01f, 32);
+    t.push_back({{-50, -50, 0.1f}, {50, -50, 0.1f}, {0, 60, 0.1f}});
+    expectAllAgree(t, raysAt(randomTriangles(50, 0.5f, 33), 400, 34),
+                   "2000 tiny triangles and one huge one", {s});
+}
+
+// Zero-area triangles scattered among real ones: no NaN, no hit on them, the rest unchanged.
+void zeroAreaInTheScene(Structure s) {
+    Triangles t = randomTriangles(300, 0.1f, 35);
+    for (int k = 0; k < 300; k += 3) {
+        const glm::vec3 p = t[std::size_t(k)].p0;
+        t[std::size_t(k)] = k % 2 ? Triangle{p, p, p} : Triangle{p, p + 0.1f, p + 0.2f};
+    }
+    expectAllAgree(t, raysAt(t, 300, 36), "a soup with 100 triangles of zero area", {s});
+}
+
+// Rays with every combination of zero direction components over a soup, from inside and out:
+// an inverse of infinity in every traversal step (no NaN from 0 * infinity).
+void axisParallelRays(Structure s) {
+    const Triangles t = randomTriangles(400, 0.15f, 37);
+    std::vector<Ray> rays;
+    const std::vector<Ray> base = raysAt(t, 210, 38);
+    for (std::size_t k = 0; k < base.size(); ++k) {
+        glm::vec3 d = base[k].direction;
+        const int pattern = int(k % 6);
+        if (pattern < 3)
+            d[pattern] = 0; // one component 0
+        else
+            d[(pattern + 1) % 3] = d[(pattern + 2) % 3] = 0; // two components 0
+        if (d == glm::vec3(0.0f)) continue;
+        rays.push_back(rayFrom(base[k].origin, d));
+    }
+    expectAllAgree(t, rays, "rays with one or two direction components 0", {s});
+}
+
 } // namespace
 
 // ---- Task 37.1 ---------------------------------------------------------------------------------
@@ -115,14 +163,6 @@ TEST(Extremes, Task2_ZeroDirectionComponents) {
         << "a direction of -0 is 0: the reciprocal is -infinity and the slab test must not mind";
 }
 
-// Through each structure: a wall of squares at z = 0 on whole numbers, rays straight down its
-// corners and edges, in the planes of every box face and cell wall there.
-TEST(Extremes, Task2_RaysAlongFacesThroughEveryStructure) {
-    const Triangles grid = flatGrid(6);
-    expectAllAgree(grid, raysDownTheGrid(6),
-                   "rays down the corners and edges of a flat grid (in face planes)");
-}
-
 // ---- Task 37.3 ---------------------------------------------------------------------------------
 
 TEST(Extremes, Task3_EmptyScene) {
@@ -148,65 +188,60 @@ TEST(Extremes, Task5_EmptyGrid) {
     EXPECT_FALSE(traceGrid(buildGrid({}), rayFrom({0, 0, 0}, {0, 0, 1}), Query::Closest, s));
 }
 
+// Guards against: the grid losing hits on rays in face planes, under one huge triangle, among
+// zero-area ones, or along the axes (the cases of the helpers above).
+TEST(Extremes, Task5_RaysAlongFaces) { raysAlongFaces(Structure::Grid); }
+TEST(Extremes, Task5_OneHugeTriangleAmongTinyOnes) { oneHugeAmongTiny(Structure::Grid); }
+TEST(Extremes, Task5_ZeroAreaTrianglesInTheScene) { zeroAreaInTheScene(Structure::Grid); }
+TEST(Extremes, Task5_AxisParallelRays) { axisParallelRays(Structure::Grid); }
+
 // ---- Task 37.6 ---------------------------------------------------------------------------------
 
 // Guards against binning by a centroid extent of 0 (0 / 0) and an endless split: 10^5 triangles
-// in one point must build, no deeper than kMaxBvhDepth, and be missed.
+// in one point must build, no deeper than kMaxBvhDepth, with every triangle in a leaf. (The ray
+// through that point is Task 37.7's check.)
 TEST(Extremes, Task6_HundredThousandTrianglesInOnePoint) {
     const Triangles t(100000, Triangle{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}});
     const Bvh bvh = buildBvh(t);
     ASSERT_FALSE(bvh.nodes.empty());
     ASSERT_EQ(bvh.ids.size(), t.size()) << "every triangle must be in the tree";
+    long inLeaves = 0;
+    for (const BvhNode& n : bvh.nodes)
+        inLeaves += n.count;
+    EXPECT_EQ(inLeaves, long(t.size())) << "the leaves must hold every triangle exactly once";
+}
+
+// Guards against a build that reads the first triangle of an empty scene: no triangles, no
+// nodes.
+TEST(Extremes, Task6_EmptyBvh) {
+    EXPECT_TRUE(buildBvh({}).nodes.empty()) << "no triangles: no root either (accel.h)";
+}
+
+// ---- Task 37.7 ---------------------------------------------------------------------------------
+
+// Guards against a traversal that trips on a tree of one point: the ray through it enters every
+// box, tests each of the 10^5 triangles once, and hits none (they have no area).
+TEST(Extremes, Task7_HundredThousandTrianglesInOnePoint) {
+    const Triangles t(100000, Triangle{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}});
+    const Bvh bvh = buildBvh(t);
     TraceStats s;
     EXPECT_FALSE(traceBvh(bvh, rayFrom({1, 2, 0}, {0, 0, 1}), Query::Closest, s))
         << "triangles of zero area are never hit";
     EXPECT_EQ(s.trianglesTested, 100000) << "the ray through the point tests every triangle once";
 }
 
-TEST(Extremes, Task6_EmptyBvh) {
-    const Bvh bvh = buildBvh({});
+// Guards against a traversal that reads the root of an empty tree.
+TEST(Extremes, Task7_EmptyBvh) {
     TraceStats s;
-    EXPECT_FALSE(traceBvh(bvh, rayFrom({0, 0, 0}, {0, 0, 1}), Query::Closest, s));
+    EXPECT_FALSE(traceBvh(buildBvh({}), rayFrom({0, 0, 0}, {0, 0, 1}), Query::Closest, s));
 }
 
-// ---- Task 37.7 ---------------------------------------------------------------------------------
-
-// Guards against a BVH that assumes tiny boxes: one triangle larger than the scene among small
-// ones (its box is the root's, and the SAH must still separate the rest).
-TEST(Extremes, Task7_OneHugeTriangleAmongTinyOnes) {
-    Triangles t = randomTriangles(2000, 0.01f, 32);
-    t.push_back({{-50, -50, 0.1f}, {50, -50, 0.1f}, {0, 60, 0.1f}});
-    expectAllAgree(t, raysAt(randomTriangles(50, 0.5f, 33), 400, 34),
-                   "2000 tiny triangles and one huge one");
-}
-
-// Zero-area triangles scattered among real ones: no NaN, no hit on them, the rest unchanged.
-TEST(Extremes, Task7_ZeroAreaTrianglesInTheScene) {
-    Triangles t = randomTriangles(300, 0.1f, 35);
-    for (int k = 0; k < 300; k += 3) {
-        const glm::vec3 p = t[std::size_t(k)].p0;
-        t[std::size_t(k)] = k % 2 ? Triangle{p, p, p} : Triangle{p, p + 0.1f, p + 0.2f};
-    }
-    expectAllAgree(t, raysAt(t, 300, 36), "a soup with 100 triangles of zero area");
-}
-
-// Rays with every combination of zero direction components over a soup, from inside and out.
-TEST(Extremes, Task7_AxisParallelRays) {
-    const Triangles t = randomTriangles(400, 0.15f, 37);
-    std::vector<Ray> rays;
-    const std::vector<Ray> base = raysAt(t, 210, 38);
-    for (std::size_t k = 0; k < base.size(); ++k) {
-        glm::vec3 d = base[k].direction;
-        const int pattern = int(k % 6);
-        if (pattern < 3)
-            d[pattern] = 0; // one component 0
-        else
-            d[(pattern + 1) % 3] = d[(pattern + 2) % 3] = 0; // two components 0
-        if (d == glm::vec3(0.0f)) continue;
-        rays.push_back(rayFrom(base[k].origin, d));
-    }
-    expectAllAgree(t, rays, "rays with one or two direction components 0");
-}
+// Guards against: the BVH losing hits on rays in face planes, under one huge triangle, among
+// zero-area ones, or along the axes (the cases of the helpers above).
+TEST(Extremes, Task7_RaysAlongFaces) { raysAlongFaces(Structure::Bvh); }
+TEST(Extremes, Task7_OneHugeTriangleAmongTinyOnes) { oneHugeAmongTiny(Structure::Bvh); }
+TEST(Extremes, Task7_ZeroAreaTrianglesInTheScene) { zeroAreaInTheScene(Structure::Bvh); }
+TEST(Extremes, Task7_AxisParallelRays) { axisParallelRays(Structure::Bvh); }
 
 // ---- Task 37.8 ---------------------------------------------------------------------------------
 
@@ -227,6 +262,13 @@ TEST(Extremes, Task8_EmptyKdTree) {
     TraceStats s;
     EXPECT_FALSE(traceKdTree(buildKdTree({}), rayFrom({0, 0, 0}, {0, 0, 1}), Query::Closest, s));
 }
+
+// Guards against: the kd-tree losing hits on rays in face planes, under one huge triangle, among
+// zero-area ones, or along the axes (the cases of the helpers above).
+TEST(Extremes, Task8_RaysAlongFaces) { raysAlongFaces(Structure::KdTree); }
+TEST(Extremes, Task8_OneHugeTriangleAmongTinyOnes) { oneHugeAmongTiny(Structure::KdTree); }
+TEST(Extremes, Task8_ZeroAreaTrianglesInTheScene) { zeroAreaInTheScene(Structure::KdTree); }
+TEST(Extremes, Task8_AxisParallelRays) { axisParallelRays(Structure::KdTree); }
 
 // ---- Bad input to the driver -------------------------------------------------------------------
 
