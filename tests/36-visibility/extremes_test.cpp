@@ -8,8 +8,10 @@ using namespace vistest;
 
 // Z-fighting measured by your pipeline against the tests' own count (support.h:
 // referenceZFighting), for each encoding and near/far ratio: within 0.02 (the two disagree
-// only where a rounding lands on a code's boundary).
-TEST(Extremes, Task1_ZFightingPerEncodingAndRatio) {
+// only where a rounding lands on a code's boundary). The encodings are Task 36.1's, but the
+// picture goes through the rasterizer (36.2), culling (36.4) and clipping (36.5), so this and
+// the next are Task 36.5's checks: no task's points wait on a later one.
+TEST(Extremes, Task5_ZFightingPerEncodingAndRatio) {
     const int size = 48;
     for (const EncodingInfo& e : kEncodings)
         for (double ratio : {1e2, 1e4, 1e6}) {
@@ -27,7 +29,7 @@ TEST(Extremes, Task1_ZFightingPerEncodingAndRatio) {
 
 // What the table says: at 1e6 reversed float is free of z-fighting and 16-bit fixed point is
 // hopeless; at 1e2 every encoding but 16 bits keeps surfaces 0.1% apart.
-TEST(Extremes, Task1_NearFarRatio1e6) {
+TEST(Extremes, Task5_NearFarRatio1e6) {
     auto fighting = [](Encoding e, double ratio) {
         const ZFightScene s = zFightScene(ratio);
         return zFightingFraction(renderDepthBuffer(s.triangles, s.camera, 48, 48, 1, e));

@@ -168,8 +168,9 @@ TEST(Unit, Task2_DepthTestPerSample) {
 
 // The default scene with no culling at one sample a pixel: the nearest triangle at each pixel
 // centre is the one Embree's ray finds (cg::meshHits). They may differ on an edge, where
-// Embree's test and the top-left rule decide a sample on the edge differently.
-TEST(Unit, Task2_NearestTriangleMatchesEmbree) {
+// Embree's test and the top-left rule decide a sample on the edge differently. The scene goes
+// through clipping (36.5), so this is that task's check.
+TEST(Unit, Task5_NearestTriangleMatchesEmbree) {
     const Triangles scene = readScene(dataFile("scene.txt"));
     const cg::Camera camera = sceneCamera();
     const int w = 96, h = 72;
@@ -253,8 +254,9 @@ TEST(Unit, Task4_BackfaceCullingInWorldSpace) {
 }
 
 // scene.txt: one clockwise triangle (back-facing), one far to the left (outside), one reaching
-// behind the eye (clipped), and the rest drawn whole.
-TEST(Unit, Task4_CullingCountsOfTheScene) {
+// behind the eye (clipped), and the rest drawn whole: culling (36.4) and clipping (36.5)
+// counted together, so Task 36.5's check.
+TEST(Unit, Task5_CullingCountsOfTheScene) {
     const Triangles scene = readScene(dataFile("scene.txt"));
     CullCounts k;
     (void)toScreen(scene, sceneCamera(), 96, 72, Culling{}, &k);
@@ -388,7 +390,8 @@ const char* kSceneHint = "the scene by the depth buffer with 2 x 2 samples a pix
                          "clipping (36.5) first";
 }
 
-TEST(Images, Task3_Scene) {
+// Through every stage up to clipping: Task 36.5's picture.
+TEST(Images, Task5_Scene) {
     const Triangles scene = readScene(dataFile("scene.txt"));
     cg::testing::expectMatchesReference(
         "scene", picture(renderDepthBuffer(scene, sceneCamera(), 128, 96, 2, Encoding::Float32)),

@@ -6,7 +6,7 @@
 using namespace visibility;
 using namespace vistest;
 
-TEST(Hidden, Task1_OtherRatios) {
+TEST(Hidden, Task5_OtherRatios) {
     for (const EncodingInfo& e : kEncodings)
         for (double ratio : {3e2, 3e3, 3e5}) {
             const ZFightScene s = zFightScene(ratio);
@@ -18,7 +18,7 @@ TEST(Hidden, Task1_OtherRatios) {
 }
 
 // The scene from another camera, above and to the right, with nothing culled.
-TEST(Hidden, Task2_AnotherCamera) {
+TEST(Hidden, Task5_AnotherCamera) {
     const Triangles scene = readScene(dataFile("scene.txt"));
     cg::Camera camera = sceneCamera();
     camera.position = {1.5, 1.2, 3.5};
