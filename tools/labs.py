@@ -1729,14 +1729,43 @@ def meta_refs(args):
                + f", {len(problems)} problem(s)", checks=len(made))
 
 
+# A check belongs to the last task it needs: depends_on names earlier tasks only, so that a
+# student who writes the tasks in order earns each task's points when that task is done. These
+# labs still grade some checks under a task earlier than one they need (pictures drawn through
+# the whole pipeline); they are known debt, listed so that no other lab adds any.
+FORWARD_DEPENDENCY_DEBT = {"02-clock-scene", "03-durer", "04-corner-cutting", "06-scene-graph-3d",
+                           "10-transform2d", "13-camera", "15-raycast-raster", "16-opengl",
+                           "24-implicits", "32-path-tracer"}
+
+
+def task_order(task_id):
+    return tuple(int(x) if x.isdigit() else x for x in task_id.split("."))
+
+
+def forward_dependencies(rubric):
+    """Each rubric entry that depends on a later task than its own, with those tasks."""
+    found = []
+    for t in rubric["tasks"]:
+        deps = t.get("depends_on") or []
+        ids = deps if isinstance(deps, list) else [d for v in deps.values() for d in v]
+        later = sorted({d for d in ids if task_order(d) > task_order(t["id"])}, key=task_order)
+        if later:
+            found.append(f"rubric entry {t['id']} ({t['title']}) depends on later task(s) "
+                         f"{', '.join(later)}: move those checks to the last task they need")
+    return found
+
+
 def meta_rubric(args):
-    """The rubric is well formed and covers every graded test exactly once."""
+    """The rubric is well formed, covers every graded test exactly once, and no entry depends
+    on a later task (FORWARD_DEPENDENCY_DEBT aside)."""
     try:
         rubric = grader.load_rubric(args.lab)
     except grader.RubricError as e:
         write_meta(args, "rubric", args.lab, False, str(e))
     tests = grader.list_tests(args.binary)
     problems = grader.rubric_problems(rubric, tests)
+    if args.lab not in FORWARD_DEPENDENCY_DEBT:
+        problems += forward_dependencies(rubric)
     for p in problems:
         print("  " + p)
     write_meta(args, "rubric", args.lab, not problems,

@@ -377,7 +377,8 @@ TEST(Unit, Task5_ClosedStrokeIsNotTapered) {
 
 // ---------------------------------------------------------------- Images
 
-TEST(Images, Task2_TorusContours) {
+// The torus's contours drawn as strokes: Task 34.5's check, the last task it needs.
+TEST(Images, Task5_TorusContours) {
     const cg::TriMesh t = torus(1, 0.4, 48, 24);
     const cg::Camera camera = orbitCamera(t, 30, 35);
     LineSet lines;
