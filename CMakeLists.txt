@@ -207,6 +207,30 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/labs/08-mesh-basics)
         PICTURE boundary.png)
 endif()
 
+# Lab 25's tests hold the student's half-edge topology against OpenMesh (valences, boundary
+# loops, Euler characteristic, genus), the QEM simplification against meshoptimizer's
+# meshopt_simplify (distance to the original at the same budget) and the vertex-cache work
+# against meshopt_analyzeVertexCache and meshopt_optimizeVertexCache (TEST_LIBS). The driver's
+# --study and the benchmark race meshopt_simplify too (DRIVER_LIBS; the rubric's
+# reference_headers refuses a submission that includes meshoptimizer.h). Eigen does the sparse
+# least-squares solve of the given solver.cpp.
+if(EXISTS ${CMAKE_SOURCE_DIR}/labs/25-mesh-processing)
+    find_package(OpenMesh REQUIRED)
+    find_package(meshoptimizer REQUIRED)
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+    cg_add_lab(25-mesh-processing
+        TITLE   "Meshes: half-edges, topology and genus, QEM level of detail, Laplacian smoothing and coordinates, vertex-cache order"
+        HEADER  mesh_processing.h
+        STUDENT mesh_processing.cpp
+        GIVEN   shapes.cpp solver.cpp distance.cpp pictures.cpp
+        LIBS    cg_mesh Eigen3::Eigen
+        TEST_LIBS OpenMeshCore meshoptimizer::meshoptimizer
+        BENCHMARK benchmark.cpp
+        DRIVER_LIBS cg_viewer meshoptimizer::meshoptimizer
+        WINDOW_TEST lod_live.png --width 96
+        PICTURE lod.png)
+endif()
+
 cg_add_lab(10-transform2d
     TITLE   "Transformations in two dimensions: matrices, windowing, SVD, frames, normals"
     HEADER  transform2d.h
