@@ -9,7 +9,7 @@
 
 namespace mp {
 
-cg::Camera meshCamera(const TriMesh& mesh) { return cg::frameMesh(mesh, {0.35, -1.6, 0.9}); }
+cg::Camera meshCamera(const TriMesh& mesh) { return cg::frameMesh(mesh, {0.35, -1.6, 0.9}, 30.0, 1.45); }
 
 cg::Image meshPicture(const TriMesh& mesh, const cg::Camera& camera, int size) {
     cg::MeshPicture style;
@@ -113,8 +113,8 @@ std::vector<Anchor> bendAnchors(const TriMesh& sheet) {
     std::vector<Anchor> anchors;
     for (std::size_t v = 0; v < sheet.positions.size(); ++v) {
         const glm::dvec3 p = sheet.positions[v];
-        if (p.x == 0.0) anchors.push_back({int(v), p});
-        if (p.x == 24.0) anchors.push_back({int(v), p + glm::dvec3(-2.0, 0.0, 6.0)});
+        if (p.x == 0.0 || p.x == 24.0) anchors.push_back({int(v), p});
+        if (p.x == 12.0) anchors.push_back({int(v), p + glm::dvec3(0.0, 0.0, 5.0)});
     }
     return anchors;
 }
@@ -128,7 +128,7 @@ cg::Image deformPicture(int size) {
     bent.positions = reconstruct(h, sheet.positions, Weights::Cotangent, delta, bendAnchors(sheet), 1.0);
     TriMesh both = bent; // frame both with one camera
     for (const glm::dvec3& p : sheet.positions) both.positions.push_back(p);
-    const cg::Camera camera = cg::frameMesh(both, {0.2, -1.6, 0.5});
+    const cg::Camera camera = cg::frameMesh(both, {0.25, -1.5, 0.7}, 30.0, 1.05);
     return sideBySide({meshPicture(sheet, camera, size), meshPicture(bent, camera, size)});
 }
 

@@ -11,7 +11,8 @@ namespace mp {
 
 constexpr int kPictureSize = 192; // pixels, each panel's side
 
-// The camera the pictures see a mesh from (cg::frameMesh, from the front and a little above).
+// The camera the pictures see a mesh from (cg::frameMesh, from the front and a little
+// above, the bounding box's sphere a little larger than the view: a round mesh fills it).
 cg::Camera meshCamera(const TriMesh& mesh);
 
 // The mesh from `camera`, flat shaded with its edges (cg::renderMesh).
@@ -34,11 +35,11 @@ TriMesh noisySphere();
 cg::Image smoothPicture(int size = kPictureSize);
 
 // The sheet deform.png bends: grid(24, 8) with ripples in z (0.25 high); its left column of
-// vertices anchored where it is, its right column lifted by 6 and moved in by 2.
+// vertices and its right column anchored where they are, its middle column (x = 12) lifted by 5.
 TriMesh rippledSheet();
 std::vector<Anchor> bendAnchors(const TriMesh& sheet);
 // deform.png: the sheet, and reconstruct's surface from its own cotangent differential
-// coordinates with bendAnchors (weight 1): the ripples ride along the bend.
+// coordinates with bendAnchors (weight 1): the ripples ride over the hump.
 cg::Image deformPicture(int size = kPictureSize);
 
 // cache.png: bumpySphere(3)'s triangles in their order, and after reorderForCache (cache of
