@@ -216,7 +216,7 @@ namespace {
 std::string simplifiedProblem(const TriMesh& original, const TriMesh& simple) {
     HalfEdgeMesh h;
     const std::string why = notManifoldMessage([&] { h = buildHalfEdges(simple); });
-    if (!why.empty()) return "the result is not a manifold: " + why;
+    if (!why.empty()) return "the result is not a manifold (" + why + "): a collapse the link condition refuses was done";
     const Topology a = topology(buildHalfEdges(original)), b = topology(h);
     if (a.genus != b.genus || a.boundaries != b.boundaries || a.components != b.components)
         return "the topology changed: genus " + std::to_string(a.genus) + " -> " +
@@ -288,6 +288,28 @@ TEST(Unit, Task4_KeepsTopology) {
                 << "that would pinch the surface or join two boundary vertices across the inside "
                    "(§25.4.1)";
             EXPECT_GT(s.collapses, 0) << name;
+        }
+    }
+}
+
+TEST(Unit, Task4_NoFoldsOnAFlatGrid) {
+    // Flat meshes, where every collapse costs 0 (one plane) and the position falls back to an
+    // end. The fan: vertex 1 at the origin, its ring 0 (3, 0), 2 (1, 0.1), 3 (-0.5, 1),
+    // 4 (-0.5, -1), 5 (1, -0.1); moving 1 onto 0 would turn (1, 2, 3) over (0 lies beyond the
+    // line from 2 to 3). And a jittered grid, whose rings are not all convex.
+    const TriMesh fan{{{3, 0, 0}, {0, 0, 0}, {1, 0.1, 0}, {-0.5, 1, 0}, {-0.5, -1, 0}, {1, -0.1, 0}},
+                      {{1, 0, 2}, {1, 2, 3}, {1, 3, 4}, {1, 4, 5}, {1, 5, 0}}, {}};
+    for (const auto& [name, mesh, target] : std::vector<std::tuple<std::string, TriMesh, int>>{
+             {"the fan", fan, 3}, {"grid(12, 10, 0.3)", grid(12, 10, 0.3), 12}}) {
+        const Simplified s = simplifyQem(mesh, target);
+        for (std::size_t f = 0; f < s.mesh.triangles.size(); ++f) {
+            const glm::ivec3 t = s.mesh.triangles[f];
+            const glm::dvec3 p0 = s.mesh.positions[std::size_t(t.x)];
+            const double z = glm::cross(s.mesh.positions[std::size_t(t.y)] - p0,
+                                        s.mesh.positions[std::size_t(t.z)] - p0).z;
+            ASSERT_GT(z, 0.0) << name << ", triangle " << f << " of " << s.mesh.triangles.size()
+                              << " is turned over or flat: check each remaining triangle's normal "
+                                 "at the new position before a collapse (§25.4)";
         }
     }
 }
