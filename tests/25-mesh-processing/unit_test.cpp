@@ -271,7 +271,8 @@ TEST(Unit, Task4_AgainstMeshoptimizer) {
         EXPECT_LE(dm.rms, kQemFactor * dt.rms)
             << budget << " triangles: the RMS distance to the original is more than " << kQemFactor
             << " times meshoptimizer's (§25.4)";
-        EXPECT_EQ(simplifiedProblem(mesh, mine.mesh), "") << budget << " triangles (§25.4)";
+        const std::string problem = simplifiedProblem(mesh, mine.mesh);
+        EXPECT_TRUE(problem.empty()) << budget << " triangles: " << problem << " (§25.4.1)";
     }
 }
 
@@ -283,8 +284,10 @@ TEST(Unit, Task4_KeepsTopology) {
         const int n = int(mesh.triangles.size());
         for (const int target : {n / 4, n / 20}) {
             const Simplified s = simplifyQem(mesh, target);
-            EXPECT_EQ(simplifiedProblem(mesh, s.mesh), "")
-                << name << " to " << target << " triangles: the link condition refuses a collapse "
+            const std::string problem = simplifiedProblem(mesh, s.mesh);
+            EXPECT_TRUE(problem.empty())
+                << name << " to " << target << " triangles: " << problem
+                << "; the link condition refuses a collapse "
                 << "that would pinch the surface or join two boundary vertices across the inside "
                    "(§25.4.1)";
             EXPECT_GT(s.collapses, 0) << name;
