@@ -132,13 +132,13 @@ HalfEdgeMesh buildHalfEdges(const TriMesh& mesh) {
         h.next[std::size_t(g)] = n;
         h.prev[std::size_t(n)] = g;
     }
-    for (int v = 0; v < h.vertexCount; ++v)
+    for (int v = 0; v < int(boundaryOut.size()); ++v)
         if (boundaryOut[std::size_t(v)] >= 0) h.outgoing[std::size_t(v)] = boundaryOut[std::size_t(v)];
     // Every vertex's triangles must be one fan: the walk around it from outgoing meets them all.
     std::vector<int> corners(std::size_t(h.vertexCount), 0);
-    for (const glm::ivec3& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) ++corners[std::size_t(t[k])];
-    for (int v = 0; v < h.vertexCount; ++v) {
+    for (const glm::ivec3& tri : mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++corners[std::size_t(tri[k])];
+    for (int v = 0; v < int(corners.size()); ++v) {
         const int start = h.outgoing[std::size_t(v)];
         if (start < 0) continue;
         int seen = 0, e = start;
@@ -230,10 +230,10 @@ glm::dmat4 faceQuadric(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dv
 // Task 25.3 (§25.4): add each triangle's quadric to its three corners.
 std::vector<glm::dmat4> vertexQuadrics(const TriMesh& mesh) {
     std::vector<glm::dmat4> q(mesh.positions.size(), glm::dmat4(0.0));
-    for (const glm::ivec3& t : mesh.triangles) {
-        const glm::dmat4 f = faceQuadric(mesh.positions[std::size_t(t.x)], mesh.positions[std::size_t(t.y)],
-                                         mesh.positions[std::size_t(t.z)]);
-        for (int k = 0; k < 3; ++k) q[std::size_t(t[k])] += f;
+    for (const glm::ivec3& tri : mesh.triangles) {
+        const glm::dmat4 f = faceQuadric(mesh.positions[std::size_t(tri.x)], mesh.positions[std::size_t(tri.y)],
+                                         mesh.positions[std::size_t(tri.z)]);
+        for (int k = 0; k < 3; ++k) q[std::size_t(tri[k])] += f;
     }
     return q;
 }

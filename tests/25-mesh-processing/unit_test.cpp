@@ -493,11 +493,11 @@ TEST(Unit, Task8_NearMeshoptimizer) {
     const TriMesh bumpy = dataMesh("bumpy.obj"), t = torus(30, 12), g = grid(30, 20);
     for (const auto& [name, mesh] : std::vector<std::pair<std::string, TriMesh>>{
              {"bumpy.obj", bumpy}, {"torus(30, 12)", t}, {"grid(30, 20)", g}}) {
-        const int n = int(mesh.positions.size());
+        const int vertices = int(mesh.positions.size());
         const std::vector<glm::ivec3> input = shuffled(mesh.triangles);
-        const double before = acmr(input, n, 16);
-        const double mine = meshoptAcmr(reorderForCache(input, n, 16), n, 16);
-        const double theirs = meshoptAcmr(meshoptOrder(input, n), n, 16);
+        const double before = meshoptAcmr(input, vertices, 16);
+        const double mine = meshoptAcmr(reorderForCache(input, vertices, 16), vertices, 16);
+        const double theirs = meshoptAcmr(meshoptOrder(input, vertices), vertices, 16);
         std::printf("[ measured ] %s, FIFO cache of 16: ACMR %.3f shuffled, %.3f reordered, "
                     "meshopt_optimizeVertexCache %.3f (ratio %.3f)\n",
                     name.c_str(), before, mine, theirs, mine / theirs);
