@@ -119,15 +119,23 @@ struct Simplified {
     double maxCost = 0; // the largest cost of a collapse done
 };
 
-// Task 25.4 (§25.4, §25.4.1): collapses edges, cheapest first by collapseCost with the vertex
-// quadrics summed as they merge, until at most `targetTriangles` triangles are left or no edge
-// may collapse. A collapse is refused (and the next cheapest tried) when it would break the
-// manifold, by the link condition: the vertices joined to both ends must be exactly the third
-// corners of the edge's triangles, no triangle other than those may join those corners to both
-// ends (a tetrahedron stays whole), and an edge with no boundary of its own may not join two
-// boundary vertices; or when a triangle that stays would turn over or become flat at the new
-// position (its normal's dot product with the old one <= 0). Each triangle keeps its
-// orientation. The mesh must be a manifold (buildHalfEdges; throws NotManifold).
+// Task 25.4 (§25.4, §25.4.1): collapses edges until at most `targetTriangles` triangles are
+// left or no edge may collapse. Each step collapses, of the edges that may collapse now, the one
+// of least collapseCost (the vertex quadrics summed as vertices merge; a tie goes to the smaller
+// pair (a, b), a < b): b merges into a, which moves to the cost's position and keeps the sum of
+// both quadrics. (A priority queue with stale entries skipped gives exactly this order, so long
+// as every edge whose cost or whose neighbourhood a collapse changed is queued again.) A
+// collapse is refused (and the next cheapest tried) when
+//   the link condition fails: the vertices joined to both a and b must be exactly the third
+//     corners of the edge's triangles; when there are two, c and d, the triangles (a, c, d) and
+//     (b, c, d) may not both exist (a tetrahedron stays whole); an edge of two triangles may not
+//     join two boundary vertices (the surface would pinch there);
+//   nothing would be left: the edge's triangles are all the triangles at a and b (a lone
+//     triangle stays);
+//   a fold: a triangle at a or b that stays would turn over or become flat at the new position
+//     (the dot product of its normal after with its normal before is <= 0).
+// Each triangle keeps its orientation. The mesh must be a manifold (buildHalfEdges; throws
+// NotManifold).
 Simplified simplifyQem(const TriMesh& mesh, int targetTriangles);
 
 // ---------------------------------------------------------------- §25.5.3-25.5.4: Laplacians
