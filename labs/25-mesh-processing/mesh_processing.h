@@ -62,10 +62,11 @@ HalfEdgeMesh buildHalfEdges(const TriMesh& mesh);
 
 // ---------------------------------------------------------------- §25.2.3: what it tells
 
-// Task 25.2 (§25.2.2): the vertices joined to v, in order around it: following each neighbour
-// x the next one is the third corner of the triangle (v, x, next); it starts at the end of
-// outgoing[v] (on the boundary, so the walk covers the whole fan) and lists each neighbour once.
-// Empty for a vertex in no triangle.
+// Task 25.2 (§25.2.2): the vertices joined to v, in order around it, clockwise seen from the
+// front: it starts at the end of outgoing[v] (on the boundary the boundary half-edge, so the
+// walk covers the whole fan) and after each half-edge h leaving v comes next(twin(h)), so that
+// after neighbour x comes the y of the triangle (v, y, x). Each neighbour once; empty for a
+// vertex in no triangle. (OpenMesh's vv_range walks the same way.)
 std::vector<int> vertexRing(const HalfEdgeMesh& mesh, int v);
 
 // Task 25.2 (§25.2.1): the boundary loops, each the vertices its boundary half-edges point to,

@@ -9,7 +9,16 @@
 
 namespace mp {
 
-cg::Camera meshCamera(const TriMesh& mesh) { return cg::frameMesh(mesh, {0.35, -1.6, 0.9}, 30.0, 1.45); }
+cg::Camera meshCamera(const TriMesh& mesh) {
+    // frameMesh fits the box's bounding sphere; a round mesh fills much less of it than an
+    // elongated one, so the fill grows with the diagonal over the longest side (1.47 for a cube).
+    glm::dvec3 lo, hi;
+    cg::meshBounds(mesh, lo, hi);
+    const glm::dvec3 size = hi - lo;
+    const double longest = std::max({size.x, size.y, size.z});
+    const double fill = longest > 0 ? 0.85 * glm::length(size) / longest : 0.85;
+    return cg::frameMesh(mesh, {0.35, -1.6, 0.9}, 30.0, fill);
+}
 
 cg::Image meshPicture(const TriMesh& mesh, const cg::Camera& camera, int size) {
     cg::MeshPicture style;

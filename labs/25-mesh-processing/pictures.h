@@ -11,8 +11,8 @@ namespace mp {
 
 constexpr int kPictureSize = 192; // pixels, each panel's side
 
-// The camera the pictures see a mesh from (cg::frameMesh, from the front and a little
-// above, the bounding box's sphere a little larger than the view: a round mesh fills it).
+// The camera the pictures see a mesh from: cg::frameMesh from the front and a little above,
+// the longest side of the mesh's box filling about 0.85 of the view.
 cg::Camera meshCamera(const TriMesh& mesh);
 
 // The mesh from `camera`, flat shaded with its edges (cg::renderMesh).
