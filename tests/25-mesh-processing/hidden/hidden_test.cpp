@@ -1,12 +1,14 @@
 // Hidden variants of lab 25-mesh-processing (instructor only: left out of the student release).
 // Other surfaces than the visible tests', so that a submission tuned to those fails: a plate
 // with three holes (genus 3) and an annulus (two rims), each held against OpenMesh; a torus
-// simplified against meshoptimizer at a tenth of its triangles; and the ACMR of other cache
-// sizes and orders against meshopt_analyzeVertexCache. Everything they need is made here or
+// simplified against meshoptimizer at a tenth of its triangles; a noisy tube smoothed with its
+// rims held; the ACMR of other cache sizes and orders against meshopt_analyzeVertexCache; and
+// the reordering for caches of 8 and 32 (measured: 1.11 and 0.91 times meshoptimizer's ACMR). Everything they need is made here or
 // comes from the lab's given code: the grader runs them without this folder.
 #include "../support.h"
 
 #include <cmath>
+#include <cstdio>
 
 using namespace mp;
 using namespace mptest;
@@ -70,4 +72,36 @@ TEST(Hidden, Task7_OtherCaches) {
         for (int cache : {4, 5, 12, 24})
             EXPECT_NEAR(acmr(order, n, cache), meshoptAcmr(order, n, cache), 1e-6)
                 << "cache of " << cache << " (§25.6.2)";
+}
+
+TEST(Hidden, Task5_TubeKeepsItsRims) {
+    // A noisy tube smoothed: its two rims (boundary vertices) stay, the inside moves.
+    const TriMesh m = withNoise(tube(12, 5), 0.05, 11);
+    const HalfEdgeMesh h = buildHalfEdges(m);
+    for (Weights w : {Weights::Uniform, Weights::Cotangent}) {
+        const std::vector<glm::dvec3> s = smooth(h, m.positions, w, 0.4, 5);
+        int moved = 0;
+        for (int v = 0; v < h.vertexCount; ++v) {
+            const bool rim = h.isBoundary(h.outgoing[std::size_t(v)]);
+            if (rim)
+                EXPECT_EQ(s[std::size_t(v)], m.positions[std::size_t(v)]) << "vertex " << v << " is on a rim (§25.5.3)";
+            else
+                moved += s[std::size_t(v)] != m.positions[std::size_t(v)];
+        }
+        EXPECT_EQ(moved, 12 * 4) << "every inside vertex moves (§25.5.3)";
+    }
+}
+
+TEST(Hidden, Task8_OtherCaches) {
+    const TriMesh m = torus(36, 14);
+    const int vertices = int(m.positions.size());
+    const std::vector<glm::ivec3> input = shuffled(m.triangles);
+    for (int cache : {8, 32}) {
+        const double mine = meshoptAcmr(reorderForCache(input, vertices, cache), vertices, cache);
+        const double theirs = meshoptAcmr(meshoptOrder(input, vertices), vertices, cache);
+        std::printf("[ measured ] torus(36, 14), FIFO cache of %d: ACMR %.3f reordered, "
+                    "meshopt_optimizeVertexCache %.3f (ratio %.3f)\n",
+                    cache, mine, theirs, mine / theirs);
+        EXPECT_LE(mine, 1.25 * theirs) << "cache of " << cache << " (§25.6.2)";
+    }
 }
