@@ -2,8 +2,13 @@
 // one file that includes their headers. OpenMesh's positions in double (its default is float).
 #include "support.h"
 
+// OpenMesh's headers warn under -Wmaybe-uninitialized in an unoptimized build (the sanitize
+// preset): its kernel's code, not the lab's.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
+#pragma GCC diagnostic pop
 #include <map>
 #include <meshoptimizer.h>
 #include <set>
