@@ -9,7 +9,7 @@
 //   tools/labs run 14-approximations                   out/14-approximations/*.png
 //   tools/labs run 14-approximations -- --window       the lights, live
 //   tools/labs run 14-approximations -- --smoothness 500 --exposure 4
-//   tools/labs run 14-approximations -- --lights labs/14-approximations/data/spots.txt
+//   tools/labs run 14-approximations -- --lights my-lights.txt   your own lights (scene.h says how)
 //   tools/labs run 14-approximations -- --study        also study.csv, study*.png
 // clang-format on
 #include "approximations.h"
