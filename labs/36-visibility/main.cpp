@@ -7,7 +7,7 @@
 //   tools/labs run 36-visibility                    out/36-visibility/*.png and the tables
 //   tools/labs run 36-visibility -- --spp 16        4 x 4 samples a pixel
 //   tools/labs run 36-visibility -- --ratio 1e4     z-fighting at near/far 1e4
-//   tools/labs run 36-visibility -- --scene labs/36-visibility/data/cyclic.txt
+//   tools/labs run 36-visibility -- --scene my-scene.txt   your own triangles (the format below)
 //   tools/labs run 36-visibility -- --study         also study.csv, study.png, study_depth.png
 //   tools/labs run 36-visibility -- --window        z-fighting live: a near/far slider, the encodings
 // clang-format on

@@ -20,8 +20,9 @@ TEST(Extremes, Task1_ZFightingPerEncodingAndRatio) {
             EXPECT_NEAR(got, want, 0.02)
                 << e.what << " at far/near " << ratio << ": the farther surface wins " << got
                 << " of the pixels, the reference count " << want
-                << "; reversed z with the comparison not flipped gives 1, a fixed encoding "
-                   "without the 2^n - 1 scale or the clamp moves the codes (§36.3.1)";
+                << "; reversed z storing d instead of 1 - d gives 1 (the farther always "
+                   "wins), a fixed encoding without the 2^n - 1 scale or the clamp moves the "
+                   "codes (§36.3.1)";
         }
 }
 

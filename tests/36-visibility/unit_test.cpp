@@ -74,7 +74,8 @@ TEST(Unit, Task1_NearerComparesTheRightWay) {
             << "with d stored, a smaller code is nearer, and equal codes are not (§36.3)";
     EXPECT_TRUE(nearer(Encoding::ReversedFloat, 0.75, 0.25))
         << "reversed depth stores 1 - d: the larger code is nearer; reversed z with the "
-           "comparison not flipped draws the farthest surface (§36.3.1)";
+           "comparison not flipped draws nothing, since no code is below the cleared 0 "
+           "(§36.3.1)";
     EXPECT_FALSE(nearer(Encoding::ReversedFloat, 0.25, 0.75) ||
                  nearer(Encoding::ReversedFloat, 0.5, 0.5))
         << "reversed: a smaller code is farther, equal codes are not nearer (§36.3.1)";
