@@ -56,10 +56,15 @@ TEST(Extremes, Task3_HugeTranslationsKeepPrecision) {
 }
 
 // Guards against an angle that drifts over many whole turns: 2 pi k for k up to 1e6 is the
-// identity to about k * 1e-15, and 1000 steps of 2 pi / 1000 compose to the identity.
+// identity to about k * 1e-15.
 TEST(Extremes, Task1_RotationByManyWholeTurns) {
     for (double k : {1.0, 1e3, 1e6})
         EXPECT_LE(maxDifference(rotation(2 * M_PI * k), Mat3(1.0)), 1e-15 * k + 1e-15) << k;
+}
+
+// Guards against error that grows with each product: 1000 steps of 2 pi / 1000 compose to the
+// identity. (Task 10.3's, since it composes; Task 10.1's rotations are its input.)
+TEST(Extremes, Task3_ThousandSmallTurnsComposeToOne) {
     std::vector<Mat3> steps(1000, rotation(2 * M_PI / 1000));
     EXPECT_LE(maxDifference(compose(steps), Mat3(1.0)), 1e-12);
 }
