@@ -31,8 +31,10 @@ TEST(Extremes, Task4_PdfsWhoseSquaresOverflowOrUnderflow) {
 
 // Guards against self-intersection at scale: the Cornell box shrunk to 2 mm and grown to
 // 200 km. Radiance does not depend on scale, so both must converge to the reference of the
-// 2 m box; a fixed epsilon leaks light at 1e-3 or shadows every surface at 1e5.
-TEST(Extremes, Task5_SelfIntersectionTinyScene) {
+// 2 m box; a fixed epsilon leaks light at 1e-3 or shadows every surface at 1e5. The offset is
+// Task 32.5's, but these run the whole path tracer: they are Task 32.6's checks, the last task
+// they need.
+TEST(Extremes, Task6_SelfIntersectionTinyScene) {
     const cg::Scene scene = scaled(cornellBox(), 1e-3);
     cg::testing::expectConvergesTo(
         "cornell", [&](int spp, uint64_t seed) { return renderScene(scene, 32, spp, seed); },
@@ -41,7 +43,7 @@ TEST(Extremes, Task5_SelfIntersectionTinyScene) {
         "through walls (§32.5.1).");
 }
 
-TEST(Extremes, Task5_SelfIntersectionHugeScene) {
+TEST(Extremes, Task6_SelfIntersectionHugeScene) {
     const cg::Scene scene = scaled(cornellBox(), 1e5);
     cg::testing::expectConvergesTo(
         "cornell", [&](int spp, uint64_t seed) { return renderScene(scene, 32, spp, seed); },
