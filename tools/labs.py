@@ -1734,7 +1734,7 @@ def meta_refs(args):
 # labs still grade some checks under a task earlier than one they need (pictures drawn through
 # the whole pipeline); they are known debt, listed so that no other lab adds any.
 FORWARD_DEPENDENCY_DEBT = {"02-clock-scene", "03-durer", "04-corner-cutting", "06-scene-graph-3d",
-                           "13-camera", "15-raycast-raster", "16-opengl", "24-implicits"}
+                           "13-camera", "15-raycast-raster", "16-opengl"}
 
 
 def task_order(task_id):

@@ -97,8 +97,9 @@ TEST(Extremes, Task4_NoNormalWhereTheGradientVanishes) {
 // Guards against: overshooting when the field grows faster than a distance. 4 (|z| - 0.02), a
 // slab 0.04 thick, has Lipschitz bound 4. With L = 1 the first step from z = 1 is 4 times too
 // long and lands beyond the slab: the march steps over it. The fix (the handout's): the step
-// f / L with the field's true bound, L = 4.
-TEST(Extremes, Task5_LipschitzBoundViolatedIsFixedByTheBound) {
+// f / L with the field's true bound, L = 4. The hit is refined by Task 24.6, so this and the
+// thin slab are that task's checks.
+TEST(Extremes, Task6_LipschitzBoundViolatedIsFixedByTheBound) {
     const Field3 slab = [](Vec3 p) { return 4 * (std::fabs(p.z) - 0.02); };
     const Ray ray{Vec3(0, 0, 1), glm::normalize(Vec3(0.3, 0, -1))};
     const double exact = 0.98 / -ray.direction.z;
@@ -117,7 +118,7 @@ TEST(Extremes, Task5_LipschitzBoundViolatedIsFixedByTheBound) {
 }
 
 // Guards against: a thin feature stepped over when the minimum step is small enough to see it.
-TEST(Extremes, Task5_ThinSlabIsNotSteppedOver) {
+TEST(Extremes, Task6_ThinSlabIsNotSteppedOver) {
     const Field3 slab = [](Vec3 p) { return std::fabs(p.z - 0.0123) - 0.0005; };
     const Ray ray{Vec3(0, 0, 1), glm::normalize(Vec3(3, 0, -1))};
     TraceOptions o;

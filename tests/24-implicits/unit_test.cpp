@@ -383,7 +383,8 @@ TEST(Unit, Task6_KeepsTheBracketAndReturnsItsMiddle) {
 
 // ---------------------------------------------------------------- pictures
 
-TEST(Images, Task1_Contour) {
+// The blobby field's contour: marching squares (24.1) on the blobby sum (24.3), so Task 24.3's.
+TEST(Images, Task3_Contour) {
     const Scene s = dataScene("blobs.txt");
     cg::testing::expectMatchesReference("contour",
                                         contourPicture(s, 24).render(kContourPixelsPerMm),
@@ -406,7 +407,9 @@ TEST(Images, Task3_BlobbyMesh) {
         kMeshHint);
 }
 
-TEST(Images, Task5_TracedBlobs) {
+// Sphere tracing (24.5) with the blobs' field (24.3), normals (24.4) and refined hits (24.6):
+// Task 24.6's, the last task it needs.
+TEST(Images, Task6_TracedBlobs) {
     const Scene s = dataScene("blobs.txt");
     cg::testing::expectMatchesReference(
         "blobs_traced", tracedPicture(s, kPictureSize, kPictureSize).image, kTracedHint);

@@ -56,7 +56,7 @@ TEST(Hidden, Task3_BlobsOfOtherRadii) {
         }
 }
 
-TEST(Hidden, Task5_EllipsoidTraced) {
+TEST(Hidden, Task6_EllipsoidTraced) {
     const Field3 f = [](Vec3 p) { return ellipsoidField(p, kOff, kAxes); };
     for (double dx : {0.0, 0.4, 0.9})
         for (double dy : {0.0, 0.3}) {
