@@ -159,8 +159,9 @@ double acmr(const std::vector<glm::ivec3>& triangles, int vertexCount, int cache
 
 // ---------------------------------------------------------------- Task 25.8
 
-// Task 25.8 (§25.6.2): Tipsify: fan around a vertex, then move to the neighbour still in the
-// cache with the most triangles left, or a dead end from the stack, or the next live vertex.
+// Task 25.8 (§25.6.2): Tipsify: fan around a vertex, then move to the fan's vertex that stays
+// in the cache through its remaining triangles and has been there longest, or a dead end from
+// the stack, or the next live vertex.
 std::vector<glm::ivec3> reorderForCache(const std::vector<glm::ivec3>& triangles, int vertexCount,
                                         int cacheSize) {
     CG_TODO("Task 25.8: a triangle order for the vertex cache");

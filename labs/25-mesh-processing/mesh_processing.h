@@ -26,8 +26,9 @@ using cg::TriMesh;
 // A manifold triangle mesh, possibly with boundary, as half-edges. Half-edge 3 f + k runs along
 // triangle f from its corner k to its corner k + 1 (mod 3), so triangle f owns half-edges 3 f,
 // 3 f + 1 and 3 f + 2. The boundary half-edges come after them (numbered from 3 F up): one for
-// each edge that only one triangle has, running the other way along it, with face -1, linked
-// by next and prev around its boundary loop (a hole is walked with the surface on its right).
+// each edge that only one triangle has, running the other way along it, with face -1, numbered
+// in the order of their twins, linked by next and prev around its boundary loop (a hole is
+// walked with the surface on its right).
 // Every half-edge has a twin, the boundary ones too.
 struct HalfEdgeMesh {
     int vertexCount = 0; // the positions, used or not
@@ -50,9 +51,11 @@ struct NotManifold : std::invalid_argument {
 };
 
 // Task 25.1 (§25.2.1-25.2.2): the half-edges of the mesh. Throws NotManifold whose message
-// contains the reason and names the culprit:
+// contains the reason and names the culprit, the checks made in this order (the first that
+// fails is the one reported; an edge is named smaller index first, "2-7"):
 //   "repeats a vertex"        a triangle with the same vertex twice ("triangle 4 repeats a vertex");
-//   "used by 3 triangles"     an edge used by three or more ("edge 2-7 is used by 3 triangles");
+//   "used by N triangles"     an edge used by three or more ("edge 2-7 is used by 3 triangles"),
+//                             looked for over all triangles before any direction is;
 //   "the same direction"      two triangles run an edge the same way: one of them is turned over
 //                             ("triangles 3 and 9 run edge 2-7 the same direction");
 //   "bow-tie"                 a vertex whose triangles make two or more fans joined only at it
@@ -124,8 +127,10 @@ struct Simplified {
 // left or no edge may collapse. Each step collapses, of the edges that may collapse now, the one
 // of least collapseCost (the vertex quadrics summed as vertices merge; a tie goes to the smaller
 // pair (a, b), a < b): b merges into a, which moves to the cost's position and keeps the sum of
-// both quadrics. (A priority queue with stale entries skipped gives exactly this order, so long
-// as every edge whose cost or whose neighbourhood a collapse changed is queued again.) A
+// both quadrics. (A priority queue with stale entries skipped gives this order, so long as every
+// edge whose cost or whose neighbourhood a collapse changed is queued again; costs that are
+// equal in exact arithmetic may still come out in another order from other arithmetic, which
+// is why the results are graded by their distance to the original, not by a picture.) A
 // collapse is refused (and the next cheapest tried) when
 //   the link condition fails: the vertices joined to both a and b must be exactly the third
 //     corners of the edge's triangles; when there are two, c and d, the triangles (a, c, d) and

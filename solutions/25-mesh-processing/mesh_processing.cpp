@@ -510,12 +510,14 @@ double acmr(const std::vector<glm::ivec3>& triangles, int vertexCount, int cache
 
 // ---------------------------------------------------------------- Task 25.8
 
-// Task 25.8 (§25.6.2): Tipsify: fan around a vertex, then move to the neighbour still in the
-// cache with the most triangles left, or a dead end from the stack, or the next live vertex.
+// Task 25.8 (§25.6.2): Tipsify: fan around a vertex, then move to the fan's vertex that stays
+// in the cache through its remaining triangles and has been there longest, or a dead end from
+// the stack, or the next live vertex.
 std::vector<glm::ivec3> reorderForCache(const std::vector<glm::ivec3>& triangles, int vertexCount,
                                         int cacheSize) {
-    // Tipsify: fan around a vertex, emitting its triangles not yet emitted, then move to the
-    // neighbour that will still be in the cache with the most triangles left to use it.
+    // Tipsify: fan around a vertex, emitting its triangles not yet emitted; then, of the fan's
+    // vertices with triangles left, the one longest in the cache among those still in it after
+    // their triangles are drawn (age + 2 * left <= cacheSize).
     const std::size_t V = std::size_t(vertexCount);
     std::vector<std::vector<int>> at(V);
     for (std::size_t t = 0; t < triangles.size(); ++t)

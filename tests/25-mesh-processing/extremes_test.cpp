@@ -108,6 +108,7 @@ TEST(Extremes, Task4_StripIsNotPinched) {
     // edges may collapse.
     const TriMesh strip = grid(12, 1);
     const Simplified s = simplifyQem(strip, 2);
+    ASSERT_GT(s.collapses, 0) << "the strip's boundary edges may collapse: nothing was simplified";
     HalfEdgeMesh h;
     const std::string why = notManifoldMessage([&] { h = buildHalfEdges(s.mesh); });
     ASSERT_EQ(why, "") << "a collapse joined two boundary vertices across the strip: the link "

@@ -305,6 +305,8 @@ TEST(Unit, Task4_NoFoldsOnAFlatGrid) {
     for (const auto& [name, mesh, target] : std::vector<std::tuple<std::string, TriMesh, int>>{
              {"the fan", fan, 3}, {"grid(12, 10, 0.3)", grid(12, 10, 0.3), 12}}) {
         const Simplified s = simplifyQem(mesh, target);
+        ASSERT_GT(s.collapses, 0) << name << ": some collapse keeps every triangle facing up, but "
+                                             "nothing was simplified";
         for (std::size_t f = 0; f < s.mesh.triangles.size(); ++f) {
             const glm::ivec3 t = s.mesh.triangles[f];
             const glm::dvec3 p0 = s.mesh.positions[std::size_t(t.x)];
@@ -509,9 +511,13 @@ TEST(Unit, Task8_NearMeshoptimizer) {
 
 // ---------------------------------------------------------------- images
 
-TEST(Images, Task4_Lod) {
-    cg::testing::expectMatchesReference("lod", lodPicture(dataMesh("bumpy.obj")), kPictureHint);
-}
+// lod.png and cache.png are pictures to look at, not checks. The levels of detail follow the
+// order of the collapses, and bumpy.obj's symmetries make thousands of costs equal in exact
+// arithmetic: a correct simplifier that computes a cost in another order of operations breaks
+// those ties otherwise and cuts a different 512 triangles. The cache picture colours triangles
+// by their place in the order, which any ordering but the solution's own changes. Task 25.4's
+// results are graded by their distance to the original (Unit.Task4_AgainstMeshoptimizer), and
+// Task 25.8's by its ACMR (Unit.Task8_NearMeshoptimizer).
 
 TEST(Images, Task5_Smooth) {
     cg::testing::expectMatchesReference("smooth", smoothPicture(), kPictureHint);
@@ -519,8 +525,4 @@ TEST(Images, Task5_Smooth) {
 
 TEST(Images, Task6_Deform) {
     cg::testing::expectMatchesReference("deform", deformPicture(), kPictureHint);
-}
-
-TEST(Images, Task8_Cache) {
-    cg::testing::expectMatchesReference("cache", cachePicture(16), kPictureHint);
 }
