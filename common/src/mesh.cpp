@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -245,6 +246,52 @@ void saveObj(const TriMesh& mesh, const std::string& path) {
     for (const glm::ivec3& t : mesh.triangles)
         out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
     if (!out) throw InputError(path + ": cannot be written");
+}
+
+TriMesh icosphere(int levels) {
+    const double t = (1 + std::sqrt(5.0)) / 2;
+    TriMesh m;
+    m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                   {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                   {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                   {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+    for (glm::dvec3& p : m.positions) p = glm::normalize(p);
+    for (int l = 0; l < levels; ++l) {
+        std::map<std::pair<int, int>, int> mid; // each edge's new vertex, made once
+        auto middle = [&](int a, int b) {
+            const auto key = std::minmax(a, b);
+            const auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            m.positions.push_back(
+                glm::normalize(m.positions[std::size_t(a)] + m.positions[std::size_t(b)]));
+            return mid[key] = int(m.positions.size()) - 1;
+        };
+        std::vector<glm::ivec3> finer;
+        for (const glm::ivec3& f : m.triangles) {
+            const int ab = middle(f.x, f.y), bc = middle(f.y, f.z), ca = middle(f.z, f.x);
+            finer.insert(finer.end(), {{f.x, ab, ca}, {f.y, bc, ab}, {f.z, ca, bc}, {ab, bc, ca}});
+        }
+        m.triangles = finer;
+    }
+    return m;
+}
+
+Image sideBySide(const std::vector<Image>& panels, int gap, float fill) {
+    int width = 0, height = 0;
+    for (const Image& p : panels) {
+        width += p.width + (width ? gap : 0);
+        height = std::max(height, p.height);
+    }
+    Image out(width, height, 3, fill);
+    int x0 = 0;
+    for (const Image& p : panels) {
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x) out.setRgb(x0 + x, y, p.rgb(x, y));
+        x0 += p.width + gap;
+    }
+    return out;
 }
 
 } // namespace cg

@@ -134,21 +134,4 @@ int swapToShorter(TriMesh& mesh) {
     return swapped;
 }
 
-cg::Image sideBySide(const std::vector<cg::Image>& panels) {
-    constexpr int kGap = 4;
-    int width = 0, height = 0;
-    for (const cg::Image& p : panels) {
-        width += p.width + (width ? kGap : 0);
-        height = std::max(height, p.height);
-    }
-    cg::Image out(width, height, 3, 1.0f);
-    int x0 = 0;
-    for (const cg::Image& p : panels) {
-        for (int y = 0; y < p.height; ++y)
-            for (int x = 0; x < p.width; ++x) out.setRgb(x0 + x, y, p.rgb(x, y));
-        x0 += p.width + kGap;
-    }
-    return out;
-}
-
 } // namespace mb

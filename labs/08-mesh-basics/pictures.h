@@ -40,7 +40,8 @@ int simplify(TriMesh& mesh, double keep, bool quiet = true);
 // swap does (each one shortens an edge, so it ends); returns how many were swapped.
 int swapToShorter(TriMesh& mesh);
 
-// Several pictures side by side on a white background, 4 pixels apart.
-cg::Image sideBySide(const std::vector<cg::Image>& panels);
+// Several pictures side by side on a white background, 4 pixels apart: cg::sideBySide
+// (cg/mesh.h).
+using cg::sideBySide;
 
 } // namespace mb

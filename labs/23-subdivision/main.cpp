@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
                  for (int k = 0; k <= 3; ++k)
                      panels.push_back(
                          meshPicture(toTriMesh(refineUniform(control, k)), flags.width));
-                 return sideBySide(panels);
+                 return cg::sideBySide(panels, 0); // pictures left to right, touching
              },
              {}},
             {"limit.png",

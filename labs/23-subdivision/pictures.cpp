@@ -53,23 +53,6 @@ cg::Image meshPicture(const cg::TriMesh& mesh, int size) {
     return cg::renderMesh(mesh, cg::frameMesh(mesh, {1.0, 0.9, 1.6}), style);
 }
 
-cg::Image sideBySide(const std::vector<cg::Image>& panels) {
-    int width = 0, height = 0;
-    for (const cg::Image& p : panels) {
-        width += p.width;
-        height = std::max(height, p.height);
-    }
-    cg::Image out(width, height, 3, 1.0f);
-    int x0 = 0;
-    for (const cg::Image& p : panels) {
-        for (int y = 0; y < p.height; ++y)
-            for (int x = 0; x < p.width; ++x)
-                out.setRgb(x0 + x, y, p.rgb(x, y));
-        x0 += p.width;
-    }
-    return out;
-}
-
 ControlMesh limitMesh(const ControlMesh& mesh, int levels) {
     ControlMesh fine = refineUniform(mesh, levels);
     fine.positions = limitPositions(fine);

@@ -25,9 +25,6 @@ cg::TriMesh tessellatePatches(const std::vector<BezierPatch>& patches, int n);
 // The mesh from the lab's viewing direction, framed to fit, kPictureSize square unless told.
 cg::Image meshPicture(const cg::TriMesh& mesh, int size = kPictureSize);
 
-// Pictures side by side, left to right, on white (all the same height).
-cg::Image sideBySide(const std::vector<cg::Image>& panels);
-
 // The mesh after `levels` steps, with every vertex moved to its limit position (Task 23.7): the
 // limit surface, sampled at the refined mesh's vertices.
 ControlMesh limitMesh(const ControlMesh& mesh, int levels);

@@ -23,8 +23,9 @@ cg::Image meshPicture(const TriMesh& mesh, const cg::Camera& camera, int size = 
 cg::Image orderPicture(const TriMesh& mesh, const std::vector<glm::ivec3>& order,
                        const cg::Camera& camera, int size = kPictureSize);
 
-// Several pictures side by side on a white background, 4 pixels apart.
-cg::Image sideBySide(const std::vector<cg::Image>& panels);
+// Several pictures side by side on a white background, 4 pixels apart: cg::sideBySide
+// (cg/mesh.h).
+using cg::sideBySide;
 
 // lod.png: the mesh, and simplifyQem's result at 10% and at 1% of its triangles.
 cg::Image lodPicture(const TriMesh& mesh, int size = kPictureSize);

@@ -10,35 +10,6 @@
 
 namespace mp {
 
-TriMesh icosphere(int levels) {
-    const double t = (1 + std::sqrt(5.0)) / 2;
-    TriMesh m;
-    m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                   {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                   {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                   {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-    for (glm::dvec3& p : m.positions) p = glm::normalize(p);
-    for (int l = 0; l < levels; ++l) {
-        std::map<std::pair<int, int>, int> mid;
-        auto middle = [&](int a, int b) {
-            const auto key = std::minmax(a, b);
-            const auto it = mid.find(key);
-            if (it != mid.end()) return it->second;
-            m.positions.push_back(glm::normalize(m.positions[std::size_t(a)] + m.positions[std::size_t(b)]));
-            return mid[key] = int(m.positions.size()) - 1;
-        };
-        std::vector<glm::ivec3> finer;
-        for (const glm::ivec3& f : m.triangles) {
-            const int ab = middle(f.x, f.y), bc = middle(f.y, f.z), ca = middle(f.z, f.x);
-            finer.insert(finer.end(), {{f.x, ab, ca}, {f.y, bc, ab}, {f.z, ca, bc}, {ab, bc, ca}});
-        }
-        m.triangles = finer;
-    }
-    return m;
-}
-
 TriMesh bumpySphere(int levels, double height) {
     TriMesh m = icosphere(levels);
     for (glm::dvec3& p : m.positions) {

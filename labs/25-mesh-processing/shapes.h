@@ -9,8 +9,8 @@
 namespace mp {
 
 // The icosahedron split `levels` times (every triangle into four), on the unit sphere:
-// 20 * 4^levels triangles, closed, genus 0.
-TriMesh icosphere(int levels);
+// 20 * 4^levels triangles, closed, genus 0 (the framework's, cg/mesh.h).
+using cg::icosphere;
 
 // icosphere(levels) with bumps: each point moved along its normal by `height` times a product
 // of sines (four bumps around, three up), the surface a QEM has something to keep.

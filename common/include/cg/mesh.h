@@ -44,6 +44,15 @@ void meshBounds(const TriMesh& mesh, glm::dvec3& lo, glm::dvec3& hi);
 Camera frameMesh(const TriMesh& mesh, const glm::dvec3& direction = {1.0, 0.8, 1.6},
                  double verticalFovDegrees = 30.0, double fill = 0.85);
 
+// The unit sphere as an icosahedron subdivided `levels` times, each triangle into four with the
+// new vertices pushed out to the sphere: 20 * 4^levels triangles and 10 * 4^levels + 2 vertices,
+// counter-clockwise seen from outside, every vertex of valence 5 or 6.
+TriMesh icosphere(int levels);
+
+// Pictures in a row, top-aligned, `gap` pixels of `fill` apart (RGB): a mesh lab's before and
+// after, or its levels of detail.
+Image sideBySide(const std::vector<Image>& panels, int gap = 4, float fill = 1.0f);
+
 struct MeshPicture {
     int width = 256;
     int height = 256;
